@@ -1,0 +1,23 @@
+# The port layer: files, formats, the clock and the CLI. With fixtures/, the
+# only place that may use OpenCV (core, imgcodecs, imgproc), nlohmann-json and CLI11.
+find_package(ArtsegOpenCV REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+
+# File formats and I/O; stage folders add sources with target_sources(artseg_port ...).
+add_library(artseg_port STATIC)
+target_include_directories(artseg_port PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(artseg_port
+  PUBLIC artseg_internal nlohmann_json::nlohmann_json
+  PRIVATE ArtsegOpenCV::imgcodecs ArtsegOpenCV::imgproc)
+artseg_set_warnings(artseg_port)
+
+# The command-line tool `artseg`. Each command is a source file that registers
+# itself (see cli/command_registry.hpp) and is compiled into the executable.
+add_executable(artseg_cli)
+set_target_properties(artseg_cli PROPERTIES OUTPUT_NAME artseg)
+target_link_libraries(artseg_cli PRIVATE artseg_port CLI11::CLI11)
+artseg_set_warnings(artseg_cli)
+
+add_subdirectory(io)
+add_subdirectory(cli)

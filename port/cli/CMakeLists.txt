@@ -1,0 +1,1 @@
+target_sources(artseg_cli PRIVATE main.cpp command_registry.cpp cmd_version.cpp)

@@ -1,0 +1,1 @@
+// Removed once the first real I/O source exists (a static library needs one source).

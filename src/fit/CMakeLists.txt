@@ -1,0 +1,1 @@
+# target_sources for the fit stage

@@ -1,0 +1,94 @@
+// The normal equations J^T W J, J^T W r and the robust cost of a least-squares
+// problem at one parameter value, accumulated one residual block at a time.
+// Storage has a fixed maximum dimension: no heap allocation, ever.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include <Eigen/Core>
+
+#include "solve/robust_loss.hpp"
+
+namespace artseg::solve {
+
+// The joint (at most 4) plus one state per used frame (at most 15), with room.
+inline constexpr int kMaxParams = 24;
+
+using ParamVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxParams, 1>;
+using ParamMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxParams, kMaxParams>;
+
+class Linearization {
+ public:
+  // dim <= kMaxParams. Without the Jacobian only the cost is summed.
+  Linearization(int dim, bool with_jacobian)
+      : dim_(dim), with_jacobian_(with_jacobian) {
+    if (with_jacobian_) {
+      hessian_.setZero(dim, dim);
+      gradient_.setZero(dim);
+    }
+  }
+
+  int dim() const { return dim_; }
+  bool with_jacobian() const { return with_jacobian_; }
+
+  // Adds the residual block r (R rows) whose Jacobian's C columns are the
+  // parameters with indices columns[0..C). cost += 0.5 * weight * rho(|r|^2);
+  // H += weight * rho' * J^T J; g += weight * rho' * J^T r.
+  template <int R, int C>
+  void add(const Eigen::Matrix<double, R, 1>& residual,
+           const Eigen::Matrix<double, R, C>& jacobian, const std::array<int, static_cast<std::size_t>(C)>& columns,
+           const RobustLoss& loss, double weight = 1.0) {
+    const LossValue value = loss.evaluate(residual.squaredNorm());
+    cost_ += 0.5 * weight * value.rho;
+    ++residual_count_;
+    if (!with_jacobian_) return;
+    const double w = weight * value.weight;
+    const Eigen::Matrix<double, C, C> jtj = w * (jacobian.transpose() * jacobian);
+    const Eigen::Matrix<double, C, 1> jtr = w * (jacobian.transpose() * residual);
+    for (int a = 0; a < C; ++a) {
+      gradient_(columns[static_cast<size_t>(a)]) += jtr(a);
+      for (int b = 0; b < C; ++b) {
+        hessian_(columns[static_cast<size_t>(a)], columns[static_cast<size_t>(b)]) += jtj(a, b);
+      }
+    }
+  }
+
+  // The same for a block whose Jacobian spans the first C parameters.
+  template <int R, int C>
+  void add_dense(const Eigen::Matrix<double, R, 1>& residual,
+                 const Eigen::Matrix<double, R, C>& jacobian, const RobustLoss& loss,
+                 double weight = 1.0) {
+    const LossValue value = loss.evaluate(residual.squaredNorm());
+    cost_ += 0.5 * weight * value.rho;
+    ++residual_count_;
+    if (!with_jacobian_) return;
+    const double w = weight * value.weight;
+    hessian_.topLeftCorner<C, C>() += w * (jacobian.transpose() * jacobian);
+    gradient_.head<C>() += w * (jacobian.transpose() * residual);
+  }
+
+  // A residual that only adds to the cost (when with_jacobian() is false).
+  template <int R>
+  void add_cost(const Eigen::Matrix<double, R, 1>& residual, const RobustLoss& loss,
+                double weight = 1.0) {
+    cost_ += 0.5 * weight * loss.evaluate(residual.squaredNorm()).rho;
+    ++residual_count_;
+  }
+
+  double cost() const { return cost_; }
+  int residual_count() const { return residual_count_; }
+  const ParamMatrix& hessian() const { return hessian_; }
+  const ParamVector& gradient() const { return gradient_; }
+
+ private:
+  int dim_ = 0;
+  bool with_jacobian_ = false;
+  double cost_ = 0.0;
+  int residual_count_ = 0;
+  ParamMatrix hessian_;
+  ParamVector gradient_;
+};
+
+}  // namespace artseg::solve

@@ -1,0 +1,25 @@
+find_package(Catch2 2.13 REQUIRED)
+
+# One Catch2 main, compiled once.
+add_library(artseg_catch_main STATIC support/catch_main.cpp)
+target_link_libraries(artseg_catch_main PUBLIC Catch2::Catch2)
+
+# artseg_add_test(NAME SOURCES...): a Catch2 executable registered as one CTest
+# test (CTest runs it through CMAKE_CROSSCOMPILING_EMULATOR when cross-built).
+function(artseg_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE artseg_catch_main artseg_internal)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  artseg_set_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name} --order decl --warn NoAssertions)
+endfunction()
+
+add_subdirectory(geometry)
+add_subdirectory(solve)
+add_subdirectory(api)
+add_subdirectory(fit)
+
+if(ARTSEG_BUILD_PORT)
+  add_subdirectory(port)
+  add_subdirectory(fixtures)
+endif()
