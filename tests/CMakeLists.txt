@@ -18,6 +18,7 @@ add_subdirectory(geometry)
 add_subdirectory(solve)
 add_subdirectory(api)
 add_subdirectory(fit)
+add_subdirectory(track)
 
 if(ARTSEG_BUILD_PORT)
   add_subdirectory(port)

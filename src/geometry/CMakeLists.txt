@@ -1,1 +1,1 @@
-target_sources(artseg_objects PRIVATE unit_vector.cpp joint.cpp)
+target_sources(artseg_objects PRIVATE camera.cpp unit_vector.cpp joint.cpp)

@@ -1,1 +1,1 @@
-artseg_add_test(test_geometry test_unit_vector.cpp test_joint.cpp)
+artseg_add_test(test_geometry test_camera.cpp test_unit_vector.cpp test_joint.cpp)

@@ -1,0 +1,1 @@
+artseg_add_test(test_track test_hand_track.cpp)
