@@ -21,3 +21,4 @@ artseg_set_warnings(artseg_cli)
 
 add_subdirectory(io)
 add_subdirectory(cli)
+add_subdirectory(eval)

@@ -1,0 +1,1 @@
+target_sources(artseg_port PRIVATE metrics.cpp)
