@@ -19,6 +19,7 @@ add_subdirectory(solve)
 add_subdirectory(api)
 add_subdirectory(fit)
 add_subdirectory(track)
+add_subdirectory(cloud)
 
 if(ARTSEG_BUILD_PORT)
   add_subdirectory(port)

@@ -1,0 +1,102 @@
+#include "cloud/kd_tree.hpp"
+
+#include <algorithm>
+
+namespace artseg::cloud {
+namespace {
+
+// Node k covers [lo, hi); its children 2k+1 and 2k+2 cover [lo, mid) and
+// [mid, hi), mid = lo + (hi - lo) / 2; a range of at most kLeafSize is a leaf.
+size_t max_node_index(size_t node, size_t count) {
+  if (count <= KdTree::kLeafSize) return node;
+  const size_t left = count / 2;
+  return std::max(max_node_index(2 * node + 1, left), max_node_index(2 * node + 2, count - left));
+}
+
+}  // namespace
+
+size_t KdTree::node_capacity(size_t point_count) { return max_node_index(0, point_count) + 1; }
+
+void KdTree::build(const Vec3f* positions, size_t count, Span<uint32_t> order, Span<KdNode> nodes) {
+  positions_ = positions;
+  count_ = count;
+  order_ = order;
+  nodes_ = nodes;
+  if (count == 0) return;
+  for (size_t k = 0; k < count; ++k) order_[k] = static_cast<uint32_t>(k);
+  build_recursive(0, 0, count);
+}
+
+void KdTree::build_recursive(size_t node, size_t lo, size_t hi) {
+  KdNode& n = nodes_[node];
+  if (hi - lo <= kLeafSize) {
+    n.axis = kLeafAxis;
+    return;
+  }
+  // Split along the axis of largest extent at the median.
+  Vec3f low = positions_[order_[lo]];
+  Vec3f high = low;
+  for (size_t k = lo + 1; k < hi; ++k) {
+    low = low.cwiseMin(positions_[order_[k]]);
+    high = high.cwiseMax(positions_[order_[k]]);
+  }
+  Eigen::Index axis = 0;
+  (high - low).maxCoeff(&axis);
+  const size_t mid = lo + (hi - lo) / 2;
+  uint32_t* first = order_.data() + lo;
+  std::nth_element(first, order_.data() + mid, order_.data() + hi,
+                   [this, axis](uint32_t a, uint32_t b) {
+                     const float pa = positions_[a][axis];
+                     const float pb = positions_[b][axis];
+                     return pa < pb || (pa == pb && a < b);  // total order: deterministic
+                   });
+  n.axis = static_cast<uint8_t>(axis);
+  n.split = positions_[order_[mid]][axis];
+  build_recursive(2 * node + 1, lo, mid);
+  build_recursive(2 * node + 2, mid, hi);
+}
+
+Neighbor KdTree::nearest(const Vec3f& query, float max_distance_m) const {
+  Neighbor best;
+  best.squared_distance_m2 = max_distance_m * max_distance_m;
+  if (count_ > 0) nearest_recursive(0, 0, count_, query, best);
+  return best;
+}
+
+void KdTree::nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query,
+                               Neighbor& best) const {
+  const KdNode& n = nodes_[node];
+  if (n.axis == kLeafAxis) {
+    for (size_t k = lo; k < hi; ++k) {
+      const uint32_t index = order_[k];
+      const float d2 = (positions_[index] - query).squaredNorm();
+      // Ties go to the lower index, so the answer does not depend on tree shape.
+      if (d2 < best.squared_distance_m2 ||
+          (d2 == best.squared_distance_m2 && best.found() &&
+           static_cast<int32_t>(index) < best.index)) {
+        best.squared_distance_m2 = d2;
+        best.index = static_cast<int32_t>(index);
+      }
+    }
+    return;
+  }
+  const size_t mid = lo + (hi - lo) / 2;
+  const float offset = query[n.axis] - n.split;
+  const bool left_first = offset <= 0.0f;
+  const size_t near_child = left_first ? 2 * node + 1 : 2 * node + 2;
+  const size_t far_child = left_first ? 2 * node + 2 : 2 * node + 1;
+  if (left_first) {
+    nearest_recursive(near_child, lo, mid, query, best);
+  } else {
+    nearest_recursive(near_child, mid, hi, query, best);
+  }
+  if (offset * offset <= best.squared_distance_m2) {
+    if (left_first) {
+      nearest_recursive(far_child, mid, hi, query, best);
+    } else {
+      nearest_recursive(far_child, lo, mid, query, best);
+    }
+  }
+}
+
+}  // namespace artseg::cloud

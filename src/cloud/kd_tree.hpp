@@ -1,0 +1,91 @@
+// A static k-d tree over a fixed array of 3D points, in caller memory.
+//
+// Why not nanoflann: its index allocates from the heap through its own pool,
+// which would break artseg's contract that an estimator lives in one buffer
+// sized up front (artseg_memory_required). This tree stores one index per
+// point and one small node per split, in spans the caller provides; building
+// and searching allocate nothing. tests/cloud compares it with brute force and
+// with nanoflann.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "util/span.hpp"
+
+namespace artseg::cloud {
+
+using Vec3f = Eigen::Vector3f;
+
+struct KdNode {
+  float split = 0.0f;
+  uint8_t axis = 0;  // 0, 1, 2; 3 marks a leaf
+};
+
+struct Neighbor {
+  int32_t index = -1;  // into the positions the tree was built on; -1 = none
+  float squared_distance_m2 = 0.0f;
+  bool found() const { return index >= 0; }
+};
+
+class KdTree {
+ public:
+  static constexpr size_t kLeafSize = 8;
+
+  // Nodes needed for point_count points (an upper bound, exact for the build).
+  static size_t node_capacity(size_t point_count);
+
+  // Builds over positions[0, count); order must hold count entries and nodes
+  // node_capacity(count). The tree keeps pointers to all three: they must
+  // outlive it and stay unchanged.
+  void build(const Vec3f* positions, size_t count, Span<uint32_t> order, Span<KdNode> nodes);
+
+  size_t size() const { return count_; }
+
+  // The nearest point strictly within max_distance_m of query, or none.
+  Neighbor nearest(const Vec3f& query, float max_distance_m) const;
+
+  // Calls visit(index, squared_distance_m2) for every point within radius_m
+  // of query (in tree order, which is deterministic).
+  template <typename Visit>
+  void radius_search(const Vec3f& query, float radius_m, Visit&& visit) const {
+    if (count_ == 0) return;
+    radius_recursive(0, 0, count_, query, radius_m * radius_m, visit);
+  }
+
+ private:
+  void build_recursive(size_t node, size_t lo, size_t hi);
+  void nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query,
+                         Neighbor& best) const;
+  template <typename Visit>
+  void radius_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, float radius2,
+                        Visit& visit) const {
+    const KdNode& n = nodes_[node];
+    if (n.axis == kLeafAxis) {
+      for (size_t k = lo; k < hi; ++k) {
+        const uint32_t index = order_[k];
+        const float d2 = (positions_[index] - query).squaredNorm();
+        if (d2 <= radius2) visit(index, d2);
+      }
+      return;
+    }
+    const size_t mid = lo + (hi - lo) / 2;
+    const float offset = query[n.axis] - n.split;
+    if (offset <= 0.0f || offset * offset <= radius2) {
+      radius_recursive(2 * node + 1, lo, mid, query, radius2, visit);
+    }
+    if (offset >= 0.0f || offset * offset <= radius2) {
+      radius_recursive(2 * node + 2, mid, hi, query, radius2, visit);
+    }
+  }
+
+  static constexpr uint8_t kLeafAxis = 3;
+  const Vec3f* positions_ = nullptr;
+  size_t count_ = 0;
+  Span<uint32_t> order_;
+  Span<KdNode> nodes_;
+};
+
+}  // namespace artseg::cloud

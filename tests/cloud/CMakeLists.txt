@@ -1,0 +1,1 @@
+artseg_add_test(test_cloud test_kd_tree.cpp)

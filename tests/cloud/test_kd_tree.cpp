@@ -1,0 +1,136 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include <nanoflann.hpp>
+
+#include "cloud/kd_tree.hpp"
+
+using artseg::Span;
+using namespace artseg::cloud;
+
+namespace {
+
+struct Built {
+  std::vector<Vec3f> points;
+  std::vector<uint32_t> order;
+  std::vector<KdNode> nodes;
+  KdTree tree;
+  explicit Built(std::vector<Vec3f> pts) : points(std::move(pts)) {
+    order.resize(points.size());
+    nodes.resize(KdTree::node_capacity(points.size()));
+    tree.build(points.data(), points.size(), Span<uint32_t>(order.data(), order.size()),
+               Span<KdNode>(nodes.data(), nodes.size()));
+  }
+};
+
+// The obvious oracle: look at every point.
+Neighbor brute_nearest(const std::vector<Vec3f>& points, const Vec3f& q, float max_distance) {
+  Neighbor best;
+  best.squared_distance_m2 = max_distance * max_distance;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const float d2 = (points[i] - q).squaredNorm();
+    if (d2 < best.squared_distance_m2) {
+      best.squared_distance_m2 = d2;
+      best.index = static_cast<int32_t>(i);
+    }
+  }
+  return best;
+}
+
+std::vector<Vec3f> random_cloud(std::mt19937_64& rng, size_t n, bool planar) {
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<Vec3f> pts;
+  for (size_t i = 0; i < n; ++i) pts.emplace_back(u(rng), u(rng), planar ? 2.0f : u(rng) + 2.0f);
+  return pts;
+}
+
+// nanoflann adaptor over a std::vector<Vec3f>.
+struct VectorAdaptor {
+  const std::vector<Vec3f>& pts;
+  size_t kdtree_get_point_count() const { return pts.size(); }
+  float kdtree_get_pt(size_t i, size_t dim) const { return pts[i][static_cast<Eigen::Index>(dim)]; }
+  template <class B>
+  bool kdtree_get_bbox(B&) const { return false; }
+};
+
+}  // namespace
+
+TEST_CASE("k-d tree nearest neighbour equals brute force (random and planar clouds)") {
+  std::mt19937_64 rng(2024);
+  for (size_t n : {1u, 2u, 7u, 8u, 9u, 100u, 1000u, 5000u}) {
+    for (bool planar : {false, true}) {
+      const Built built(random_cloud(rng, n, planar));
+      std::uniform_real_distribution<float> u(-1.5f, 1.5f);
+      for (int q = 0; q < 200; ++q) {
+        const Vec3f query(u(rng), u(rng), 2.0f + u(rng) * (planar ? 0.1f : 1.0f));
+        for (float max_distance : {0.05f, 0.3f, 10.0f}) {
+          const Neighbor expected = brute_nearest(built.points, query, max_distance);
+          const Neighbor got = built.tree.nearest(query, max_distance);
+          REQUIRE(got.index == expected.index);
+          if (got.found()) CHECK(got.squared_distance_m2 == expected.squared_distance_m2);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("k-d tree radius search returns exactly the points within the radius") {
+  std::mt19937_64 rng(77);
+  const Built built(random_cloud(rng, 3000, false));
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (int q = 0; q < 100; ++q) {
+    const Vec3f query(u(rng), u(rng), 2.0f + u(rng));
+    const float radius = 0.15f;
+    std::vector<uint32_t> got;
+    built.tree.radius_search(query, radius, [&](uint32_t i, float) { got.push_back(i); });
+    std::vector<uint32_t> expected;
+    for (size_t i = 0; i < built.points.size(); ++i) {
+      if ((built.points[i] - query).squaredNorm() <= radius * radius) {
+        expected.push_back(static_cast<uint32_t>(i));
+      }
+    }
+    std::sort(got.begin(), got.end());
+    CHECK(got == expected);
+  }
+}
+
+TEST_CASE("k-d tree handles duplicates, ties and empty trees deterministically") {
+  std::vector<Vec3f> pts(50, Vec3f(0.1f, 0.2f, 1.0f));
+  pts.push_back(Vec3f(0.5f, 0.5f, 1.0f));
+  const Built built(pts);
+  const Neighbor n = built.tree.nearest(Vec3f(0.1f, 0.2f, 1.0f), 1.0f);
+  CHECK(n.index == 0);  // lowest index among the 50 equal points
+  CHECK(n.squared_distance_m2 == 0.0f);
+  CHECK_FALSE(built.tree.nearest(Vec3f(5, 5, 5), 0.1f).found());
+
+  const Built empty(std::vector<Vec3f>{});
+  CHECK_FALSE(empty.tree.nearest(Vec3f::Zero(), 100.0f).found());
+  int visits = 0;
+  empty.tree.radius_search(Vec3f::Zero(), 100.0f, [&](uint32_t, float) { ++visits; });
+  CHECK(visits == 0);
+  CHECK(KdTree::node_capacity(0) == 1);
+  CHECK(KdTree::node_capacity(8) == 1);
+  CHECK(KdTree::node_capacity(9) == 3);
+}
+
+TEST_CASE("k-d tree agrees with nanoflann on nearest distances") {
+  std::mt19937_64 rng(99);
+  const Built built(random_cloud(rng, 4000, false));
+  VectorAdaptor adaptor{built.points};
+  using NanoTree = nanoflann::KDTreeSingleIndexAdaptor<
+      nanoflann::L2_Simple_Adaptor<float, VectorAdaptor>, VectorAdaptor, 3>;
+  NanoTree nano(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  nano.buildIndex();
+  std::uniform_real_distribution<float> u(-1.2f, 1.2f);
+  for (int q = 0; q < 500; ++q) {
+    const Vec3f query(u(rng), u(rng), 2.0f + u(rng));
+    unsigned int nano_index = 0;  // nanoflann 1.4 indexes with unsigned int
+    float nano_d2 = 0.0f;
+    nano.knnSearch(query.data(), 1, &nano_index, &nano_d2);
+    const Neighbor ours = built.tree.nearest(query, 100.0f);
+    CHECK(ours.squared_distance_m2 == Approx(nano_d2).epsilon(1e-6));
+  }
+}
