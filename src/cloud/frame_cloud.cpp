@@ -1,0 +1,128 @@
+#include "cloud/frame_cloud.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace artseg::cloud {
+namespace {
+
+constexpr int64_t kEmptyKey = std::numeric_limits<int64_t>::min();
+
+size_t next_power_of_two(size_t n) {
+  size_t p = 1;
+  while (p < n) p <<= 1;
+  return p;
+}
+
+int64_t voxel_key(const Vec3f& p, float inverse_voxel) {
+  // 21 bits per axis with an offset: +-10 km at 1 cm, far beyond any depth camera.
+  const auto cell = [inverse_voxel](float x) {
+    const auto i = static_cast<int64_t>(std::floor(x * inverse_voxel)) + (int64_t{1} << 20);
+    return i & ((int64_t{1} << 21) - 1);
+  };
+  return (cell(p.x()) << 42) | (cell(p.y()) << 21) | cell(p.z());
+}
+
+uint64_t hash_key(int64_t key) {
+  auto x = static_cast<uint64_t>(key);
+  x ^= x >> 33;
+  x *= 0xff51afd7ed558ccdULL;
+  x ^= x >> 33;
+  return x;
+}
+
+// One voxelisation pass; false when the voxels outnumber the capacity.
+bool voxelise(const DepthView& depth, Span<const PixelLabel> labels, const RayTable& rays,
+              const Vec3f* roi_centre_m, float voxel_m, const CloudSettings& settings,
+              size_t capacity, VoxelScratch& scratch, size_t& cell_count) {
+  for (VoxelScratch::Cell& cell : scratch.cells) cell.key = kEmptyKey;
+  cell_count = 0;
+  const size_t mask = scratch.cells.size() - 1;
+  const float inverse_voxel = 1.0f / voxel_m;
+  const float roi2 = settings.roi_radius_m * settings.roi_radius_m;
+  for (int v = 0; v < depth.height; ++v) {
+    for (int u = 0; u < depth.width; ++u) {
+      const size_t pixel = static_cast<size_t>(v) * static_cast<size_t>(depth.width) + static_cast<size_t>(u);
+      const PixelLabel label = labels[pixel];
+      if (label != PixelLabel::kStatic && label != PixelLabel::kDynamic) continue;
+      const float z = depth_or_zero_m(depth.at(u, v), depth.unit_m, settings.labels);
+      if (z <= 0.0f) continue;
+      const Vec3f p = rays.point(pixel, z);
+      if (roi_centre_m != nullptr && (p - *roi_centre_m).squaredNorm() > roi2) continue;
+      const int64_t key = voxel_key(p, inverse_voxel);
+      size_t slot = static_cast<size_t>(hash_key(key)) & mask;
+      while (scratch.cells[slot].key != kEmptyKey && scratch.cells[slot].key != key) {
+        slot = (slot + 1) & mask;
+      }
+      VoxelScratch::Cell& cell = scratch.cells[slot];
+      if (cell.key == kEmptyKey) {
+        if (cell_count == capacity) return false;
+        cell = VoxelScratch::Cell{key, {0, 0, 0}, {0, 0, 0}, 0, 0, static_cast<uint32_t>(pixel)};
+        scratch.insertion_order[cell_count++] = static_cast<uint32_t>(slot);
+      }
+      cell.sum[0] += p.x();
+      cell.sum[1] += p.y();
+      cell.sum[2] += p.z();
+      Vec3f n;
+      if (normal_at(depth, rays, settings.labels, u, v, z, settings.normals, n)) {
+        cell.normal_sum[0] += n.x();
+        cell.normal_sum[1] += n.y();
+        cell.normal_sum[2] += n.z();
+      }
+      ++cell.count;
+      if (label == PixelLabel::kDynamic) ++cell.dynamic_count;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+void FrameCloud::reserve(Arena& arena, size_t capacity) {
+  positions_m = arena.allocate<Vec3f>(capacity);
+  normals = arena.allocate<Vec3f>(capacity);
+  pixels = arena.allocate<uint32_t>(capacity);
+  labels = arena.allocate<PixelLabel>(capacity);
+  tree_order = arena.allocate<uint32_t>(capacity);
+  tree_nodes = arena.allocate<KdNode>(KdTree::node_capacity(capacity));
+  count = 0;
+}
+
+void VoxelScratch::reserve(Arena& arena, size_t cloud_capacity) {
+  cells = arena.allocate<Cell>(next_power_of_two(2 * cloud_capacity + 1));
+  insertion_order = arena.allocate<uint32_t>(cloud_capacity);
+}
+
+void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
+                       const RayTable& rays, const Vec3f* roi_centre_m,
+                       const CloudSettings& settings, VoxelScratch& scratch, FrameCloud& out) {
+  const size_t capacity = out.capacity();
+  float voxel_m = settings.voxel_m;
+  size_t cell_count = 0;
+  bool fits = voxelise(depth, labels, rays, roi_centre_m, voxel_m, settings, capacity, scratch,
+                       cell_count);
+  for (int step = 0; !fits && step < settings.max_coarsening; ++step) {
+    voxel_m *= settings.coarsening_factor;
+    fits = voxelise(depth, labels, rays, roi_centre_m, voxel_m, settings, capacity, scratch,
+                    cell_count);
+  }
+  out.truncated = !fits;
+  out.voxel_m = voxel_m;
+  out.count = cell_count;
+  out.dynamic_count = 0;
+  for (size_t k = 0; k < cell_count; ++k) {
+    const VoxelScratch::Cell& cell = scratch.cells[scratch.insertion_order[k]];
+    const float inverse_count = 1.0f / static_cast<float>(cell.count);
+    out.positions_m[k] = Vec3f(cell.sum[0], cell.sum[1], cell.sum[2]) * inverse_count;
+    const Vec3f normal_sum(cell.normal_sum[0], cell.normal_sum[1], cell.normal_sum[2]);
+    const float length = normal_sum.norm();
+    out.normals[k] = length > 1e-6f ? Vec3f(normal_sum / length) : Vec3f::Zero();
+    out.pixels[k] = cell.pixel;
+    const bool dynamic = 2 * cell.dynamic_count > cell.count;
+    out.labels[k] = dynamic ? PixelLabel::kDynamic : PixelLabel::kStatic;
+    if (dynamic) ++out.dynamic_count;
+  }
+  out.tree.build(out.positions_m.data(), out.count, out.tree_order, out.tree_nodes);
+}
+
+}  // namespace artseg::cloud

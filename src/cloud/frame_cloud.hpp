@@ -1,0 +1,72 @@
+// One frame's point cloud as the estimator keeps it: the valid, non-person
+// pixels within a radius of the hand, voxel-downsampled into a fixed capacity,
+// with normals, labels, the pixel each point came from, and a k-d tree.
+#pragma once
+
+#include <cstdint>
+
+#include "cloud/image_view.hpp"
+#include "cloud/kd_tree.hpp"
+#include "cloud/labels.hpp"
+#include "cloud/normals.hpp"
+#include "cloud/ray_table.hpp"
+#include "util/arena.hpp"
+
+namespace artseg::cloud {
+
+struct CloudSettings {
+  float voxel_m = 0.015f;      // voxel edge of the stored cloud
+  float roi_radius_m = 1.2f;   // keep points this close to the hand (a door's far edge)
+  // When the voxels outnumber the capacity, the edge grows by this factor and
+  // the frame is voxelised again, at most max_coarsening times; if it still
+  // does not fit, the cloud keeps the voxels first met in scan order (top rows
+  // first) and FrameCloud::truncated is set.
+  float coarsening_factor = 1.5f;
+  int max_coarsening = 4;
+  NormalSettings normals;
+  LabelSettings labels;
+};
+
+struct FrameCloud {
+  // Capacity-sized storage (from the arena); the first `count` entries are used.
+  Span<Vec3f> positions_m;   // camera frame of this frame
+  Span<Vec3f> normals;       // unit; zero where no normal could be estimated
+  Span<uint32_t> pixels;     // v * width + u of a representative pixel
+  Span<PixelLabel> labels;   // kStatic or kDynamic (the voxel's majority)
+  size_t count = 0;
+  size_t dynamic_count = 0;
+  float voxel_m = 0.0f;      // the edge actually used
+  bool truncated = false;    // capacity reached even after coarsening
+  Span<uint32_t> tree_order;
+  Span<KdNode> tree_nodes;
+  KdTree tree;
+
+  size_t capacity() const { return positions_m.size(); }
+  // Reserves storage for `capacity` points (works on a measuring arena too).
+  void reserve(Arena& arena, size_t capacity);
+};
+
+// Scratch of the voxeliser: an open-addressing table of at least twice the
+// cloud capacity (a power of two).
+struct VoxelScratch {
+  struct Cell {
+    int64_t key;
+    float sum[3];
+    float normal_sum[3];
+    uint32_t count;
+    uint32_t dynamic_count;
+    uint32_t pixel;
+  };
+  Span<Cell> cells;
+  Span<uint32_t> insertion_order;  // cell indices in first-seen order
+  void reserve(Arena& arena, size_t cloud_capacity);
+};
+
+// Builds out from the frame's depth and labels (from label_pixels). With
+// roi_centre_m == nullptr every valid non-person pixel counts. Deterministic;
+// no allocation.
+void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
+                       const RayTable& rays, const Vec3f* roi_centre_m,
+                       const CloudSettings& settings, VoxelScratch& scratch, FrameCloud& out);
+
+}  // namespace artseg::cloud

@@ -1,0 +1,39 @@
+// Per-pixel labels of a frame against the background (ALGORITHM.md stage 0):
+// invalid (no depth or out of range), person (the mask, grown), static
+// (|D_i - D_bg| within the depth-dependent threshold) or dynamic.
+#pragma once
+
+#include <cstdint>
+
+#include "cloud/image_view.hpp"
+#include "util/span.hpp"
+
+namespace artseg::cloud {
+
+enum class PixelLabel : uint8_t { kInvalid = 0, kPerson = 1, kStatic = 2, kDynamic = 3 };
+
+struct LabelSettings {
+  double min_depth_m = 0.3;
+  double max_depth_m = 4.5;            // Kinect v2 range
+  double static_min_threshold_m = 0.02;  // the authors' fixed threshold
+  double static_sigma_factor = 3.0;    // ... grown to 3 sigma_z(z) at depth
+  int person_grow_px = 4;              // the authors grow the person mask by ~4 px
+};
+
+// The valid depth of a count, or 0 when it is no measurement or out of range.
+inline float depth_or_zero_m(uint16_t count, double unit_m, const LabelSettings& s) {
+  const double z = static_cast<double>(count) * unit_m;
+  return (count != 0 && z >= s.min_depth_m && z <= s.max_depth_m) ? static_cast<float>(z) : 0.0f;
+}
+
+// labels_out and scratch hold width * height entries each (scratch is the
+// grown person mask). The background and the frame share the frame's size.
+void label_pixels(const DepthView& frame, const DepthView& background, const MaskView& person,
+                  const LabelSettings& settings, Span<uint8_t> scratch,
+                  Span<PixelLabel> labels_out);
+
+// A box dilation of mask (non-zero = set) by radius_px, separable: out and
+// temp hold width * height entries.
+void dilate_mask(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<uint8_t> out);
+
+}  // namespace artseg::cloud

@@ -1,0 +1,126 @@
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <vector>
+
+#include "cloud/depth_noise.hpp"
+#include "cloud/labels.hpp"
+#include "cloud/normals.hpp"
+#include "cloud/ray_table.hpp"
+
+using artseg::Span;
+using namespace artseg::cloud;
+
+namespace {
+
+constexpr int kW = 80;
+constexpr int kH = 60;
+
+artseg::geometry::PinholeCamera camera() {
+  artseg::geometry::PinholeCamera c;
+  c.width = kW;
+  c.height = kH;
+  c.fx = c.fy = 70.0;
+  c.cx = 40.0;
+  c.cy = 30.0;
+  return c;
+}
+
+struct Rays {
+  std::vector<Vec2f> storage = std::vector<Vec2f>(kW * kH);
+  RayTable table;
+  Rays() { table.build(camera(), Span<Vec2f>(storage.data(), storage.size())); }
+};
+
+size_t at(int u, int v) { return static_cast<size_t>(v * kW + u); }
+
+}  // namespace
+
+TEST_CASE("the static threshold is the authors' 20 mm, growing with the noise model") {
+  CHECK(static_threshold_m(1.0, 0.02, 3.0) == 0.02);
+  CHECK(axial_noise_m(2.0) == Approx(1e-3 * (1.5 - 1.0 + 1.2)));
+  CHECK(static_threshold_m(4.0, 0.005, 3.0) == Approx(3.0 * axial_noise_m(4.0)));
+  CHECK(axial_noise_m(2.0, 1.2) > axial_noise_m(2.0, 0.0));
+}
+
+TEST_CASE("dilate_mask equals the brute-force box dilation") {
+  std::mt19937_64 rng(4);
+  std::vector<uint8_t> mask(kW * kH, 0);
+  for (int k = 0; k < 25; ++k) mask[rng() % mask.size()] = 255;
+  for (int radius : {0, 1, 4}) {
+    std::vector<uint8_t> temp(mask.size()), out(mask.size());
+    dilate_mask(MaskView{mask.data(), kW, kH, kW}, radius, Span<uint8_t>(temp.data(), temp.size()),
+                Span<uint8_t>(out.data(), out.size()));
+    for (int v = 0; v < kH; ++v) {
+      for (int u = 0; u < kW; ++u) {
+        bool expected = false;
+        for (int dv = -radius; dv <= radius; ++dv) {
+          for (int du = -radius; du <= radius; ++du) {
+            const int x = u + du, y = v + dv;
+            if (x >= 0 && y >= 0 && x < kW && y < kH && mask[at(x, y)]) expected = true;
+          }
+        }
+        REQUIRE((out[at(u, v)] != 0) == expected);
+      }
+    }
+  }
+}
+
+TEST_CASE("pixel labels: invalid, person (grown), static, dynamic") {
+  std::vector<uint16_t> bg(kW * kH, 2000), frame(kW * kH, 2010);  // 1 cm: static
+  frame[at(10, 10)] = 0;        // no measurement
+  frame[at(11, 10)] = 6000;     // beyond range
+  frame[at(20, 20)] = 1900;     // 10 cm closer: dynamic
+  bg[at(30, 30)] = 0;           // background unknown: dynamic
+  std::vector<uint8_t> person(kW * kH, 0);
+  person[at(50, 40)] = 255;
+  std::vector<uint8_t> scratch(kW * kH);
+  std::vector<PixelLabel> labels(kW * kH);
+  LabelSettings settings;
+  label_pixels(DepthView{frame.data(), kW, kH, kW, 0.001}, DepthView{bg.data(), kW, kH, kW, 0.001},
+               MaskView{person.data(), kW, kH, kW}, settings,
+               Span<uint8_t>(scratch.data(), scratch.size()),
+               Span<PixelLabel>(labels.data(), labels.size()));
+  CHECK(labels[at(10, 10)] == PixelLabel::kInvalid);
+  CHECK(labels[at(11, 10)] == PixelLabel::kInvalid);
+  CHECK(labels[at(20, 20)] == PixelLabel::kDynamic);
+  CHECK(labels[at(30, 30)] == PixelLabel::kDynamic);
+  CHECK(labels[at(50, 40)] == PixelLabel::kPerson);
+  CHECK(labels[at(54, 44)] == PixelLabel::kPerson);  // grown by 4 px
+  CHECK(labels[at(55, 40)] == PixelLabel::kStatic);
+  CHECK(labels[at(0, 0)] == PixelLabel::kStatic);
+  // Without a mask nobody is a person.
+  label_pixels(DepthView{frame.data(), kW, kH, kW, 0.001}, DepthView{bg.data(), kW, kH, kW, 0.001},
+               MaskView{}, settings, Span<uint8_t>(scratch.data(), scratch.size()),
+               Span<PixelLabel>(labels.data(), labels.size()));
+  CHECK(labels[at(50, 40)] == PixelLabel::kStatic);
+}
+
+TEST_CASE("normals of a tilted plane match the analytic normal and face the camera") {
+  const Rays rays;
+  // Plane n . p = d with n = normalize(0.3, -0.2, -1), through (0, 0, 2).
+  const Vec3f n = Vec3f(0.3f, -0.2f, -1.0f).normalized();
+  const float d = n.dot(Vec3f(0, 0, 2));
+  std::vector<uint16_t> depth(kW * kH);
+  for (int v = 0; v < kH; ++v) {
+    for (int u = 0; u < kW; ++u) {
+      const Vec2f r = rays.table.ray(at(u, v));
+      const float z = d / n.dot(Vec3f(r.x(), r.y(), 1.0f));
+      depth[at(u, v)] = static_cast<uint16_t>(std::lround(z * 10000.0f));  // 0.1 mm units
+    }
+  }
+  const DepthView view{depth.data(), kW, kH, kW, 0.0001};
+  LabelSettings range;
+  for (auto [u, v] : {std::pair{40, 30}, {2, 2}, {77, 57}, {10, 50}}) {
+    Vec3f normal;
+    const float z = depth_or_zero_m(view.at(u, v), view.unit_m, range);
+    REQUIRE(normal_at(view, rays.table, range, u, v, z, NormalSettings{}, normal));
+    CHECK(normal.dot(n) == Approx(1.0).margin(2e-3));
+  }
+  // An isolated valid pixel has no normal.
+  std::vector<uint16_t> lonely(kW * kH, 0);
+  lonely[at(40, 30)] = 2000;
+  Vec3f normal;
+  CHECK_FALSE(normal_at(DepthView{lonely.data(), kW, kH, kW, 0.001}, rays.table, range, 40, 30,
+                        2.0f, NormalSettings{}, normal));
+}
