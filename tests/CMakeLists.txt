@@ -20,6 +20,7 @@ add_subdirectory(api)
 add_subdirectory(fit)
 add_subdirectory(track)
 add_subdirectory(cloud)
+add_subdirectory(align)
 
 if(ARTSEG_BUILD_PORT)
   add_subdirectory(port)

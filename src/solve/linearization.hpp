@@ -55,6 +55,30 @@ class Linearization {
     }
   }
 
+  // The same with only the first `used` of at most MaxC columns in use (blocks
+  // whose parameter count varies, e.g. a state column that is fixed).
+  template <int R, int MaxC>
+  void add_columns(const Eigen::Matrix<double, R, 1>& residual,
+                   const Eigen::Matrix<double, R, MaxC>& jacobian,
+                   const std::array<int, static_cast<std::size_t>(MaxC)>& columns, int used,
+                   const RobustLoss& loss, double weight = 1.0) {
+    const LossValue value = loss.evaluate(residual.squaredNorm());
+    cost_ += 0.5 * weight * value.rho;
+    ++residual_count_;
+    if (!with_jacobian_) return;
+    const double w = weight * value.weight;
+    for (int a = 0; a < used; ++a) {
+      const int ca = columns[static_cast<size_t>(a)];
+      gradient_(ca) += w * jacobian.col(a).dot(residual);
+      for (int b = a; b < used; ++b) {
+        const int cb = columns[static_cast<size_t>(b)];
+        const double value_ab = w * jacobian.col(a).dot(jacobian.col(b));
+        hessian_(ca, cb) += value_ab;
+        if (cb != ca) hessian_(cb, ca) += value_ab;
+      }
+    }
+  }
+
   // The same for a block whose Jacobian spans the first C parameters.
   template <int R, int C>
   void add_dense(const Eigen::Matrix<double, R, 1>& residual,

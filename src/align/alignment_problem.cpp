@@ -1,0 +1,55 @@
+#include "align/alignment_problem.hpp"
+
+namespace artseg::align {
+
+void AlignmentProblem::evaluate(const Params& params, solve::Linearization& lin) const {
+  const int jd = joint_dim();
+  for (const Correspondence& c : pairs_) {
+    const double delta = params.states_m_or_rad[c.frame_b] - params.states_m_or_rad[c.frame_a];
+    const Vec3 p = c.p_a_m.cast<double>();
+    const Vec3 q = c.q_b_m.cast<double>();
+    const solve::RobustLoss& loss = losses_[c.loss_group];
+    const double weight = static_cast<double>(c.weight);
+    if (!lin.with_jacobian()) {
+      const Vec3 r = geometry::joint_motion(params.joint, delta).apply(p) - q;
+      lin.add_cost(Eigen::Matrix<double, 3, 1>(r), loss, weight);
+      continue;
+    }
+    const geometry::MotionJacobian jac = geometry::motion_jacobian(params.joint, delta, p);
+    const Eigen::Matrix<double, 3, 1> r = jac.moved - q;
+    // Columns: the joint's tangent step, then d r / d m_b = +d_state and
+    // d r / d m_a = -d_state (frames at the reference have no column).
+    Eigen::Matrix<double, 3, 6> j = Eigen::Matrix<double, 3, 6>::Zero();
+    std::array<int, 6> columns{};
+    int used = 0;
+    for (int k = 0; k < jd; ++k) {
+      j.col(used) = jac.d_joint.col(k);
+      columns[static_cast<size_t>(used++)] = k;
+    }
+    const int col_b = state_column(c.frame_b);
+    const int col_a = state_column(c.frame_a);
+    if (col_b >= 0) {
+      j.col(used) = jac.d_state;
+      columns[static_cast<size_t>(used++)] = col_b;
+    }
+    if (col_a >= 0 && col_a != col_b) {
+      j.col(used) = -jac.d_state;
+      columns[static_cast<size_t>(used++)] = col_a;
+    }
+    lin.add_columns(r, j, columns, used, loss, weight);
+  }
+}
+
+AlignmentProblem::Params AlignmentProblem::plus(const Params& params,
+                                                const solve::ParamVector& delta) const {
+  Params out = params;
+  geometry::JointDelta joint_delta = geometry::JointDelta::Zero();
+  joint_delta.head(joint_dim()) = delta.head(joint_dim());
+  out.joint = geometry::joint_plus(params.joint, joint_delta);
+  for (int f = 1; f < frame_count_; ++f) {
+    out.states_m_or_rad[static_cast<size_t>(f)] += delta(state_column(f));
+  }
+  return out;
+}
+
+}  // namespace artseg::align

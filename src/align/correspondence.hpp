@@ -1,0 +1,24 @@
+// A pair of points that should coincide once both are moved back to the
+// reference: p in frame a, q in frame b. Its residual (Eq. 5, written in frame
+// b's coordinates, which leaves the norm unchanged because T is rigid):
+//   r = T(J, m_b - m_a) p - q.
+// The ICP's nearest-neighbour pairs, the refinement's segmented points (Eq. 8)
+// and the hand soft constraint's keypoints (Eq. 9) all take this form.
+#pragma once
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+namespace artseg::align {
+
+struct Correspondence {
+  Eigen::Vector3f p_a_m;  // in frame a's camera coordinates
+  Eigen::Vector3f q_b_m;  // in frame b's camera coordinates
+  float weight = 1.0f;    // Eq. 6: w_k w'_k (or lambda alpha alpha for the hand)
+  uint8_t frame_a = 0;
+  uint8_t frame_b = 0;
+  uint8_t loss_group = 0;  // 0: geometric (robust), 1: hand (its own loss)
+};
+
+}  // namespace artseg::align

@@ -1,0 +1,81 @@
+#include "align/icp.hpp"
+
+#include <cstdlib>
+
+#include "align/alignment_problem.hpp"
+
+namespace artseg::align {
+
+double gate_at(const IcpSchedule& schedule, int iteration) {
+  if (schedule.outer_iterations <= 1) return schedule.gate_end_m;
+  const double t = static_cast<double>(iteration) / static_cast<double>(schedule.outer_iterations - 1);
+  return schedule.gate_start_m + t * (schedule.gate_end_m - schedule.gate_start_m);
+}
+
+size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
+                 double gate_m, float hand_c_m, Span<Correspondence> out, bool* truncated) {
+  size_t count = 0;
+  const int frame_count = static_cast<int>(frames.size());
+  for (int a = 1; a < frame_count; ++a) {
+    const AlignFrame& from = frames[static_cast<size_t>(a)];
+    if (from.cloud == nullptr) continue;
+    for (int b = 0; b < frame_count; ++b) {
+      if (b == a) continue;
+      if (!all_pairs && b != 0 && std::abs(b - a) != 1) continue;
+      const AlignFrame& to = frames[static_cast<size_t>(b)];
+      if (to.cloud == nullptr || to.cloud->count == 0) continue;
+      const geometry::RigidMotion motion = estimate.motion_b_from_a(a, b);
+      const Eigen::Matrix3f rotation = motion.rotation.cast<float>();
+      const Eigen::Vector3f translation = motion.translation.cast<float>();
+      for (uint32_t index : from.queries) {
+        const Eigen::Vector3f& p = from.cloud->positions_m[index];
+        const Eigen::Vector3f moved = rotation * p + translation;
+        const cloud::Neighbor nn = to.cloud->tree.nearest(moved, static_cast<float>(gate_m));
+        if (!nn.found()) continue;
+        if (count == out.size()) {
+          if (truncated != nullptr) *truncated = true;
+          return count;
+        }
+        const Eigen::Vector3f& q = to.cloud->positions_m[static_cast<size_t>(nn.index)];
+        Correspondence& c = out[count++];
+        c.p_a_m = p;
+        c.q_b_m = q;
+        c.weight = hand_distance_weight(p, from.hand_detected, from.hand_m, hand_c_m) *
+                   hand_distance_weight(q, to.hand_detected, to.hand_m, hand_c_m);
+        c.frame_a = static_cast<uint8_t>(a);
+        c.frame_b = static_cast<uint8_t>(b);
+        c.loss_group = 0;
+      }
+    }
+  }
+  return count;
+}
+
+IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
+                       const IcpSchedule& schedule, Span<Correspondence> pair_buffer) {
+  IcpReport report;
+  const solve::RobustLoss losses[2] = {solve::RobustLoss::cauchy(schedule.loss_scale_m),
+                                       solve::RobustLoss::cauchy(schedule.loss_scale_m)};
+  solve::LmOptions options;
+  options.termination.max_iterations = schedule.lm_iterations;
+  options.termination.relative_cost_tolerance = 1e-9;
+  for (int iteration = 0; iteration < schedule.outer_iterations; ++iteration) {
+    const bool all_pairs = iteration >= schedule.local_iterations;
+    bool truncated = false;
+    const size_t count = associate(frames, estimate, all_pairs, gate_at(schedule, iteration),
+                                   static_cast<float>(schedule.hand_weight_c_m), pair_buffer,
+                                   &truncated);
+    report.pairs_truncated = report.pairs_truncated || truncated;
+    report.pair_count = count;
+    ++report.outer_iterations;
+    if (count == 0) break;
+    const AlignmentProblem problem(Span<const Correspondence>(pair_buffer.data(), count), losses,
+                                   estimate.frame_count, estimate.joint.type);
+    report.last = solve::solve_levenberg_marquardt(problem, estimate, options);
+    report.lm_iterations += report.last.iterations;
+    report.final_cost = report.last.final_cost;
+  }
+  return report;
+}
+
+}  // namespace artseg::align

@@ -1,0 +1,65 @@
+// Constrained multi-frame ICP (paper SIII-B): alternately pair points by
+// nearest neighbour under the current joint estimate and solve Eq. 7 with
+// Levenberg-Marquardt, following the authors' schedule (ALGORITHM.md stage 4).
+#pragma once
+
+#include <cstddef>
+
+#include "align/correspondence.hpp"
+#include "align/joint_estimate.hpp"
+#include "cloud/frame_cloud.hpp"
+#include "solve/levenberg_marquardt.hpp"
+#include "util/span.hpp"
+
+namespace artseg::align {
+
+// One frame as the alignment sees it. Frame 0 is the reference (its queries
+// are not used: the reference only receives pairs).
+struct AlignFrame {
+  const cloud::FrameCloud* cloud = nullptr;  // pair targets, in this frame's coordinates
+  Span<const uint32_t> queries;              // indices into cloud->positions_m
+  bool hand_detected = false;
+  Eigen::Vector3f hand_m = Eigen::Vector3f::Zero();  // h_i, this frame's coordinates
+};
+
+struct IcpSchedule {
+  int outer_iterations = 10;     // the authors' 10
+  double gate_start_m = 0.5;     // correspondence gate, shrinking linearly ...
+  double gate_end_m = 0.05;      // ... to this at the last iteration
+  int local_iterations = 7;      // first 7: pairs with the reference and adjacent frames only
+  double loss_scale_m = 0.03;    // Cauchy scale
+  double hand_weight_c_m = 0.2;  // C of Eq. 6
+  int lm_iterations = 10;        // LM iterations per outer iteration
+};
+
+struct IcpReport {
+  int outer_iterations = 0;
+  int lm_iterations = 0;       // summed over outer iterations
+  size_t pair_count = 0;       // pairs in the last outer iteration
+  bool pairs_truncated = false;  // the pair buffer filled up in some iteration
+  double final_cost = 0.0;
+  solve::LmResult last;        // the last LM run (normal matrix for uncertainty)
+};
+
+// Eq. 6: the weight of a point at distance d from the detected hand.
+inline float hand_distance_weight(const Eigen::Vector3f& p, bool hand_detected,
+                                  const Eigen::Vector3f& hand_m, float c_m) {
+  if (!hand_detected) return 1.0f;
+  const float w = 1.0f / (c_m + (p - hand_m).norm());
+  return w * w;
+}
+
+// The gate of outer iteration `iteration` of `count` (linear from start to end).
+double gate_at(const IcpSchedule& schedule, int iteration);
+
+// Pairs every query of frames 1..N with its nearest neighbour in the target
+// frames (the reference and adjacent frames, or all frames) within gate_m.
+// Returns the number written to out; *truncated is set when out filled up.
+size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
+                 double gate_m, float hand_c_m, Span<Correspondence> out, bool* truncated);
+
+// Runs the schedule from the estimate in place. pair_buffer bounds the pairs.
+IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
+                       const IcpSchedule& schedule, Span<Correspondence> pair_buffer);
+
+}  // namespace artseg::align

@@ -1,0 +1,70 @@
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <vector>
+
+#include "align/alignment_problem.hpp"
+#include "support/random.hpp"
+
+using artseg::Span;
+using artseg::Vec3;
+using namespace artseg::align;
+using artseg::geometry::Joint;
+using artseg::geometry::JointType;
+
+namespace {
+
+double cost_at(const AlignmentProblem& problem, const JointEstimate& x) {
+  artseg::solve::Linearization lin(problem.dim(), false);
+  problem.evaluate(x, lin);
+  return lin.cost();
+}
+
+}  // namespace
+
+TEST_CASE("alignment gradient J^T W r matches finite differences of the cost", "[jacobian]") {
+  std::mt19937_64 rng(31);
+  for (JointType type : {JointType::kPrismatic, JointType::kRevolute}) {
+    for (int trial = 0; trial < 10; ++trial) {
+      JointEstimate x;
+      const Vec3 dir = trial == 0 ? Vec3::UnitZ() : artseg::test::random_unit(rng);
+      x.joint = type == JointType::kPrismatic
+                    ? Joint::prismatic(dir)
+                    : Joint::revolute(dir, artseg::test::random_vec(rng, 1.0));
+      x.frame_count = 5;
+      for (int f = 1; f < 5; ++f) {
+        x.states_m_or_rad[static_cast<size_t>(f)] = artseg::test::random_uniform(rng, -0.5, 0.5);
+      }
+      std::vector<Correspondence> pairs;
+      for (int k = 0; k < 60; ++k) {
+        Correspondence c;
+        c.p_a_m = artseg::test::random_vec(rng, 1.0).cast<float>();
+        c.q_b_m = artseg::test::random_vec(rng, 1.0).cast<float>();
+        c.frame_a = static_cast<uint8_t>(rng() % 5);
+        c.frame_b = static_cast<uint8_t>((c.frame_a + 1 + rng() % 4) % 5);
+        c.weight = static_cast<float>(artseg::test::random_uniform(rng, 0.1, 3.0));
+        c.loss_group = static_cast<uint8_t>(k % 2);
+        pairs.push_back(c);
+      }
+      const artseg::solve::RobustLoss losses[2] = {artseg::solve::RobustLoss::cauchy(0.3),
+                                                   artseg::solve::RobustLoss::trivial()};
+      const AlignmentProblem problem(Span<const Correspondence>(pairs.data(), pairs.size()), losses,
+                                     5, type);
+      artseg::solve::Linearization lin(problem.dim(), true);
+      problem.evaluate(x, lin);
+      CHECK(lin.cost() == Approx(cost_at(problem, x)).epsilon(1e-12));
+      const double h = 1e-6;
+      for (int k = 0; k < problem.dim(); ++k) {
+        artseg::solve::ParamVector step = artseg::solve::ParamVector::Zero(problem.dim());
+        step(k) = h;
+        const double numeric =
+            (cost_at(problem, problem.plus(x, step)) - cost_at(problem, problem.plus(x, -step))) /
+            (2 * h);
+        CHECK(lin.gradient()(k) == Approx(numeric).epsilon(1e-5).margin(1e-6));
+      }
+      // The reference's state never moves.
+      artseg::solve::ParamVector step = artseg::solve::ParamVector::Ones(problem.dim());
+      CHECK(problem.plus(x, step).states_m_or_rad[0] == 0.0);
+    }
+  }
+}
