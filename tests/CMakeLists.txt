@@ -21,6 +21,7 @@ add_subdirectory(fit)
 add_subdirectory(track)
 add_subdirectory(cloud)
 add_subdirectory(align)
+add_subdirectory(segment)
 
 if(ARTSEG_BUILD_PORT)
   add_subdirectory(port)

@@ -22,7 +22,7 @@ struct OwnedCloud {
     pixels.push_back(static_cast<uint32_t>(pixels.size()));
   }
   // Call once all points are added (the spans point into the vectors).
-  void finish() {
+  void finish(float voxel_m = 0.01f) {
     order.resize(positions.size());
     nodes.resize(cloud::KdTree::node_capacity(positions.size()));
     cloud.positions_m = Span<cloud::Vec3f>(positions.data(), positions.size());
@@ -34,7 +34,7 @@ struct OwnedCloud {
     cloud.count = positions.size();
     cloud.dynamic_count = 0;
     for (auto l : labels) cloud.dynamic_count += l == cloud::PixelLabel::kDynamic ? 1u : 0u;
-    cloud.voxel_m = 0.01f;
+    cloud.voxel_m = voxel_m;
     cloud.tree.build(cloud.positions_m.data(), cloud.count, cloud.tree_order, cloud.tree_nodes);
   }
 };

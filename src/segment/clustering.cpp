@@ -1,0 +1,45 @@
+#include "segment/clustering.hpp"
+
+#include <algorithm>
+
+namespace artseg::segment {
+
+size_t select_attached_clusters(const cloud::FrameCloud& reference, const Eigen::Vector3f& hand_ref_m,
+                                const ClusterSettings& settings, ClusterScratch scratch,
+                                Span<uint8_t> flags) {
+  const size_t n = reference.count;
+  const auto tolerance = static_cast<float>(
+      std::max(settings.tolerance_m, settings.tolerance_voxels * static_cast<double>(reference.voxel_m)));
+  const auto attach2 = static_cast<float>(settings.attach_distance_m * settings.attach_distance_m);
+  for (size_t k = 0; k < n; ++k) scratch.cluster_of[k] = -1;
+  size_t kept = 0;
+  int32_t next_cluster = 0;
+  for (size_t seed = 0; seed < n; ++seed) {
+    if (flags[seed] == 0 || scratch.cluster_of[seed] >= 0) continue;
+    // Breadth-first growth over candidates within the tolerance.
+    const int32_t id = next_cluster++;
+    size_t head = 0, tail = 0;
+    scratch.queue[tail++] = static_cast<uint32_t>(seed);
+    scratch.cluster_of[seed] = id;
+    bool attached = false;
+    while (head < tail) {
+      const uint32_t current = scratch.queue[head++];
+      const Eigen::Vector3f& p = reference.positions_m[current];
+      attached = attached || (p - hand_ref_m).squaredNorm() <= attach2;
+      reference.tree.radius_search(p, tolerance, [&](uint32_t other, float) {
+        if (flags[other] != 0 && scratch.cluster_of[other] < 0) {
+          scratch.cluster_of[other] = id;
+          scratch.queue[tail++] = other;
+        }
+      });
+    }
+    // queue[0, tail) holds this cluster's points.
+    const bool keep = attached && tail >= settings.min_points;
+    for (size_t k = 0; k < tail; ++k) flags[scratch.queue[k]] = keep ? 2 : 0;
+    if (keep) kept += tail;
+  }
+  for (size_t k = 0; k < n; ++k) flags[k] = flags[k] == 2 ? 1 : 0;
+  return kept;
+}
+
+}  // namespace artseg::segment

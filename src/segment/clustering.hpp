@@ -1,0 +1,31 @@
+// Region selection (paper SIII-C.2): Euclidean clustering of the candidates and
+// the clusters attached to the hand (the object is connected to the hand).
+#pragma once
+
+#include <cstdint>
+
+#include "cloud/frame_cloud.hpp"
+#include "util/span.hpp"
+
+namespace artseg::segment {
+
+struct ClusterSettings {
+  double tolerance_m = 0.015;      // the authors' 1.5 cm ...
+  double tolerance_voxels = 1.6;   // ... but never below 1.6 voxel edges of the cloud
+  size_t min_points = 30;          // smaller clusters are noise
+  double attach_distance_m = 0.10;  // a cluster within 10 cm of the hand belongs to it
+};
+
+struct ClusterScratch {
+  Span<int32_t> cluster_of;  // per reference point
+  Span<uint32_t> queue;
+};
+
+// Keeps, among the points with flags[k] == 1, those in clusters of at least
+// min_points that come within attach_distance of hand_ref_m. flags is
+// rewritten to 1 for kept points, 0 otherwise. Returns the kept count.
+size_t select_attached_clusters(const cloud::FrameCloud& reference, const Eigen::Vector3f& hand_ref_m,
+                                const ClusterSettings& settings, ClusterScratch scratch,
+                                Span<uint8_t> flags);
+
+}  // namespace artseg::segment

@@ -1,0 +1,154 @@
+#include <catch2/catch.hpp>
+
+#include <vector>
+
+#include "segment/candidates.hpp"
+#include "segment/clustering.hpp"
+#include "support/cloud_builder.hpp"
+
+using artseg::Span;
+using artseg::Vec3;
+using artseg::cloud::Vec3f;
+using namespace artseg::segment;
+using artseg::align::JointEstimate;
+using artseg::geometry::Joint;
+
+namespace {
+
+struct SurfacePoint {
+  Vec3 p, n;
+  bool part;
+};
+
+// Box faces with outward normals, on a grid.
+void box(const Vec3& lo, const Vec3& hi, double step, bool part, std::vector<SurfacePoint>& out) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+    for (int side = 0; side < 2; ++side) {
+      Vec3 n = Vec3::Zero();
+      n[axis] = side == 0 ? -1.0 : 1.0;
+      for (double s = lo[a1]; s <= hi[a1] + 1e-9; s += step) {
+        for (double t = lo[a2]; t <= hi[a2] + 1e-9; t += step) {
+          Vec3 p;
+          p[axis] = side == 0 ? lo[axis] : hi[axis];
+          p[a1] = s;
+          p[a2] = t;
+          out.push_back({p, n, part});
+        }
+      }
+    }
+  }
+}
+
+// A drawer box in front of a wall, and a floor below it parallel to the pull.
+std::vector<SurfacePoint> drawer_scene() {
+  std::vector<SurfacePoint> pts;
+  box(Vec3(-0.2, -0.1, 1.8), Vec3(0.2, 0.1, 2.2), 0.02, true, pts);
+  for (double x = -0.8; x <= 0.8; x += 0.02)
+    for (double y = -0.6; y <= 0.6; y += 0.02)
+      if (std::abs(x) > 0.22 || std::abs(y) > 0.12) pts.push_back({Vec3(x, y, 2.2), Vec3(0, 0, -1), false});
+  for (double x = -0.8; x <= 0.8; x += 0.02)
+    for (double z = 1.4; z <= 2.2; z += 0.02) pts.push_back({Vec3(x, 0.5, z), Vec3(0, -1, 0), false});
+  return pts;
+}
+
+struct Frames {
+  std::vector<artseg::test::OwnedCloud> clouds;
+  std::vector<const artseg::cloud::FrameCloud*> views;
+};
+
+Frames make_frames(const std::vector<SurfacePoint>& scene, const Joint& joint,
+                   const std::vector<double>& states) {
+  Frames f;
+  f.clouds.resize(states.size());
+  for (size_t k = 0; k < states.size(); ++k) {
+    const auto motion = artseg::geometry::joint_motion(joint, states[k]);
+    for (const SurfacePoint& s : scene) {
+      const Vec3 p = s.part ? motion.apply(s.p) : s.p;
+      const Vec3 n = s.part ? Vec3(motion.rotation * s.n) : s.n;
+      f.clouds[k].add(p.cast<float>(), n.cast<float>(), s.part && k > 0);
+    }
+    f.clouds[k].finish(0.02f);
+  }
+  for (auto& c : f.clouds) f.views.push_back(&c.cloud);
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("candidates: the drawer's visible faces and the ambiguous floor, not the wall") {
+  const std::vector<SurfacePoint> scene = drawer_scene();
+  const Joint joint = Joint::prismatic(Vec3(0, 0, -1));
+  const std::vector<double> states = {0.0, 0.05, 0.1, 0.15, 0.2};
+  Frames frames = make_frames(scene, joint, states);
+  JointEstimate estimate;
+  estimate.joint = joint;
+  estimate.frame_count = 5;
+  for (size_t k = 0; k < 5; ++k) estimate.states_m_or_rad[k] = states[k];
+  std::vector<uint8_t> flags(scene.size());
+  const size_t count = find_candidates(
+      Span<const artseg::cloud::FrameCloud* const>(frames.views.data(), frames.views.size()), estimate,
+      CandidateSettings{}, 0.01, Span<uint8_t>(flags.data(), flags.size()));
+  REQUIRE(count > 0);
+  size_t wall = 0, floor = 0, part_front = 0, part_front_total = 0;
+  for (size_t k = 0; k < scene.size(); ++k) {
+    // Front points off the box edges (edge points coincide with the side faces'
+    // points, whose normals differ, so their nearest neighbour is ambiguous).
+    const bool interior = std::abs(scene[k].p.x()) < 0.19 && std::abs(scene[k].p.y()) < 0.09;
+    if (scene[k].part && scene[k].n.z() < -0.5 && interior) {
+      ++part_front_total;
+      part_front += flags[k];
+    } else if (!scene[k].part && scene[k].n.z() < -0.5) {
+      wall += flags[k];
+    } else if (!scene[k].part && scene[k].n.y() < -0.5) {
+      floor += flags[k];
+    }
+  }
+  CHECK(part_front_total == 19 * 9);
+  CHECK(part_front == part_front_total);  // every front point (faces the camera)
+  CHECK(wall == 0);
+  CHECK(floor > 0);  // sliding along itself: ambiguous, left to region selection
+}
+
+TEST_CASE("clusters attached to the hand survive; the floor and small specks do not") {
+  const std::vector<SurfacePoint> scene = drawer_scene();
+  const Joint joint = Joint::prismatic(Vec3(0, 0, -1));
+  const std::vector<double> states = {0.0, 0.05, 0.1, 0.15, 0.2};
+  Frames frames = make_frames(scene, joint, states);
+  JointEstimate estimate;
+  estimate.joint = joint;
+  estimate.frame_count = 5;
+  for (size_t k = 0; k < 5; ++k) estimate.states_m_or_rad[k] = states[k];
+  std::vector<uint8_t> flags(scene.size());
+  find_candidates(Span<const artseg::cloud::FrameCloud* const>(frames.views.data(), frames.views.size()),
+                  estimate, CandidateSettings{}, 0.01, Span<uint8_t>(flags.data(), flags.size()));
+  // A speck of 3 candidates on the wall near the hand: too small to keep.
+  size_t speck = 0;
+  for (size_t k = 0; k < scene.size() && speck < 3; ++k) {
+    if (!scene[k].part && scene[k].n.z() < -0.5 && std::abs(scene[k].p.x() - 0.5) < 0.03 &&
+        std::abs(scene[k].p.y()) < 0.03) {
+      flags[k] = 1;
+      ++speck;
+    }
+  }
+  std::vector<int32_t> cluster_of(scene.size());
+  std::vector<uint32_t> queue(scene.size());
+  const Vec3f hand(0.0f, 0.0f, 1.78f);  // at the drawer front, reference frame
+  const size_t kept = select_attached_clusters(
+      frames.clouds[0].cloud, hand, ClusterSettings{},
+      ClusterScratch{Span<int32_t>(cluster_of.data(), cluster_of.size()),
+                     Span<uint32_t>(queue.data(), queue.size())},
+      Span<uint8_t>(flags.data(), flags.size()));
+  REQUIRE(kept > 0);
+  for (size_t k = 0; k < scene.size(); ++k) {
+    if (flags[k]) CHECK(scene[k].part);
+  }
+  // No cluster near a hand far from everything.
+  std::vector<uint8_t> again(scene.size());
+  find_candidates(Span<const artseg::cloud::FrameCloud* const>(frames.views.data(), frames.views.size()),
+                  estimate, CandidateSettings{}, 0.01, Span<uint8_t>(again.data(), again.size()));
+  CHECK(select_attached_clusters(frames.clouds[0].cloud, Vec3f(3, 3, 3), ClusterSettings{},
+                                 ClusterScratch{Span<int32_t>(cluster_of.data(), cluster_of.size()),
+                                                Span<uint32_t>(queue.data(), queue.size())},
+                                 Span<uint8_t>(again.data(), again.size())) == 0);
+}
