@@ -22,6 +22,7 @@ add_subdirectory(track)
 add_subdirectory(cloud)
 add_subdirectory(align)
 add_subdirectory(segment)
+add_subdirectory(refine)
 
 if(ARTSEG_BUILD_PORT)
   add_subdirectory(port)

@@ -10,9 +10,15 @@ void AlignmentProblem::evaluate(const Params& params, solve::Linearization& lin)
     const Vec3 q = c.q_b_m.cast<double>();
     const solve::RobustLoss& loss = losses_[c.loss_group];
     const double weight = static_cast<double>(c.weight);
+    const bool to_plane = c.normal_b.squaredNorm() > 0.5f;
+    const Vec3 n = c.normal_b.cast<double>();
     if (!lin.with_jacobian()) {
       const Vec3 r = geometry::joint_motion(params.joint, delta).apply(p) - q;
-      lin.add_cost(Eigen::Matrix<double, 3, 1>(r), loss, weight);
+      if (to_plane) {
+        lin.add_cost(Eigen::Matrix<double, 1, 1>(n.dot(r)), loss, weight);
+      } else {
+        lin.add_cost(Eigen::Matrix<double, 3, 1>(r), loss, weight);
+      }
       continue;
     }
     const geometry::MotionJacobian jac = geometry::motion_jacobian(params.joint, delta, p);
@@ -36,7 +42,12 @@ void AlignmentProblem::evaluate(const Params& params, solve::Linearization& lin)
       j.col(used) = -jac.d_state;
       columns[static_cast<size_t>(used++)] = col_a;
     }
-    lin.add_columns(r, j, columns, used, loss, weight);
+    if (to_plane) {
+      const Eigen::Matrix<double, 1, 6> jn = n.transpose() * j;
+      lin.add_columns(Eigen::Matrix<double, 1, 1>(n.dot(r)), jn, columns, used, loss, weight);
+    } else {
+      lin.add_columns(r, j, columns, used, loss, weight);
+    }
   }
 }
 

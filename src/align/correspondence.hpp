@@ -4,6 +4,12 @@
 //   r = T(J, m_b - m_a) p - q.
 // The ICP's nearest-neighbour pairs, the refinement's segmented points (Eq. 8)
 // and the hand soft constraint's keypoints (Eq. 9) all take this form.
+//
+// With a non-zero normal_b the residual is point-to-plane, n_b . r, instead:
+// on flat furniture the point-to-point form resists sliding along the surface
+// (each nearest neighbour pins the point to a sample), so a weak term such as
+// the hand constraint could not move the estimate along it. Point-to-plane is
+// a deviation from the paper's Eq. 5, chosen by a setting.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +21,7 @@ namespace artseg::align {
 struct Correspondence {
   Eigen::Vector3f p_a_m;  // in frame a's camera coordinates
   Eigen::Vector3f q_b_m;  // in frame b's camera coordinates
+  Eigen::Vector3f normal_b = Eigen::Vector3f::Zero();  // unit surface normal at q, or zero
   float weight = 1.0f;    // Eq. 6: w_k w'_k (or lambda alpha alpha for the hand)
   uint8_t frame_a = 0;
   uint8_t frame_b = 0;

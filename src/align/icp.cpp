@@ -13,7 +13,8 @@ double gate_at(const IcpSchedule& schedule, int iteration) {
 }
 
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
-                 double gate_m, float hand_c_m, Span<Correspondence> out, bool* truncated) {
+                 double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
+                 bool* truncated) {
   size_t count = 0;
   const int frame_count = static_cast<int>(frames.size());
   for (int a = 1; a < frame_count; ++a) {
@@ -40,6 +41,8 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
         Correspondence& c = out[count++];
         c.p_a_m = p;
         c.q_b_m = q;
+        c.normal_b = point_to_plane ? to.cloud->normals[static_cast<size_t>(nn.index)]
+                                    : Eigen::Vector3f::Zero();
         c.weight = hand_distance_weight(p, from.hand_detected, from.hand_m, hand_c_m) *
                    hand_distance_weight(q, to.hand_detected, to.hand_m, hand_c_m);
         c.frame_a = static_cast<uint8_t>(a);
@@ -63,8 +66,8 @@ IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
     const bool all_pairs = iteration >= schedule.local_iterations;
     bool truncated = false;
     const size_t count = associate(frames, estimate, all_pairs, gate_at(schedule, iteration),
-                                   static_cast<float>(schedule.hand_weight_c_m), pair_buffer,
-                                   &truncated);
+                                   static_cast<float>(schedule.hand_weight_c_m),
+                                   schedule.point_to_plane, pair_buffer, &truncated);
     report.pairs_truncated = report.pairs_truncated || truncated;
     report.pair_count = count;
     ++report.outer_iterations;

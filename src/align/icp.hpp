@@ -30,6 +30,7 @@ struct IcpSchedule {
   double loss_scale_m = 0.03;    // Cauchy scale
   double hand_weight_c_m = 0.2;  // C of Eq. 6
   int lm_iterations = 10;        // LM iterations per outer iteration
+  bool point_to_plane = false;   // the paper's point-to-point by default (see correspondence.hpp)
 };
 
 struct IcpReport {
@@ -55,8 +56,10 @@ double gate_at(const IcpSchedule& schedule, int iteration);
 // Pairs every query of frames 1..N with its nearest neighbour in the target
 // frames (the reference and adjacent frames, or all frames) within gate_m.
 // Returns the number written to out; *truncated is set when out filled up.
+// With point_to_plane, pairs whose target has a normal use it.
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
-                 double gate_m, float hand_c_m, Span<Correspondence> out, bool* truncated);
+                 double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
+                 bool* truncated);
 
 // Runs the schedule from the estimate in place. pair_buffer bounds the pairs.
 IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,

@@ -44,6 +44,7 @@ TEST_CASE("alignment gradient J^T W r matches finite differences of the cost", "
         c.frame_b = static_cast<uint8_t>((c.frame_a + 1 + rng() % 4) % 5);
         c.weight = static_cast<float>(artseg::test::random_uniform(rng, 0.1, 3.0));
         c.loss_group = static_cast<uint8_t>(k % 2);
+        if (k % 3 == 0) c.normal_b = artseg::test::random_unit(rng).cast<float>();  // point-to-plane
         pairs.push_back(c);
       }
       const artseg::solve::RobustLoss losses[2] = {artseg::solve::RobustLoss::cauchy(0.3),

@@ -132,7 +132,7 @@ TEST_CASE("association pairs local frames first, all frames later, within the ga
   bool truncated = false;
   const JointEstimate exact = start_from(truth, states);
   const size_t local = associate(Span<const AlignFrame>(frames.views.data(), frames.views.size()),
-                                 exact, false, 0.05, 0.2f, Span<Correspondence>(buffer.data(), buffer.size()),
+                                 exact, false, 0.05, 0.2f, false, Span<Correspondence>(buffer.data(), buffer.size()),
                                  &truncated);
   CHECK_FALSE(truncated);
   REQUIRE(local > 0);
@@ -145,11 +145,11 @@ TEST_CASE("association pairs local frames first, all frames later, within the ga
     CHECK((moved - c.q_b_m.cast<double>()).norm() == Approx(0.0).margin(1e-5));
   }
   const size_t all = associate(Span<const AlignFrame>(frames.views.data(), frames.views.size()), exact,
-                               true, 0.05, 0.2f, Span<Correspondence>(buffer.data(), buffer.size()),
+                               true, 0.05, 0.2f, false, Span<Correspondence>(buffer.data(), buffer.size()),
                                &truncated);
   CHECK(all > local);
   // A small buffer truncates and says so.
-  associate(Span<const AlignFrame>(frames.views.data(), frames.views.size()), exact, true, 0.05, 0.2f,
+  associate(Span<const AlignFrame>(frames.views.data(), frames.views.size()), exact, true, 0.05, 0.2f, false,
             Span<Correspondence>(buffer.data(), 10), &truncated);
   CHECK(truncated);
 }
