@@ -23,6 +23,7 @@ add_subdirectory(cloud)
 add_subdirectory(align)
 add_subdirectory(segment)
 add_subdirectory(refine)
+add_subdirectory(buffer)
 
 if(ARTSEG_BUILD_PORT)
   add_subdirectory(port)

@@ -1,0 +1,1 @@
+target_sources(artseg_objects PRIVATE coverage_policy.cpp)

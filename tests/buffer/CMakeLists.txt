@@ -1,0 +1,1 @@
+artseg_add_test(test_buffer test_coverage_policy.cpp)
