@@ -54,6 +54,12 @@ typedef enum artseg_status {
   ARTSEG_ERR_BUFFER_TOO_SMALL,  /* a caller-supplied buffer is smaller than required */
   ARTSEG_ERR_OUT_OF_MEMORY,     /* an allocation failed */
   ARTSEG_ERR_INTERNAL,          /* a bug in artseg: please report it */
+  ARTSEG_ERR_WRONG_CALL_ORDER,  /* e.g. a frame pushed before the background */
+  ARTSEG_ERR_TOO_FEW_FRAMES,    /* fewer usable frames than an estimate needs */
+  ARTSEG_ERR_NO_HAND,           /* the hand was not detected in enough frames */
+  ARTSEG_ERR_NOT_CONVERGED,     /* the depth alignment did not converge */
+  ARTSEG_ERR_NO_SEGMENTATION,   /* no moving part attached to the hand was found */
+  ARTSEG_ERR_FRAME_NOT_BUFFERED, /* that frame's data is no longer held: hand it in again */
   ARTSEG_STATUS_COUNT           /* sentinel, not a status */
 } artseg_status;
 

@@ -25,6 +25,15 @@ constexpr StatusText kStatusTable[] = {
      "a caller-supplied buffer is smaller than required"},
     {ARTSEG_ERR_OUT_OF_MEMORY, "out_of_memory", "a memory allocation failed"},
     {ARTSEG_ERR_INTERNAL, "internal_error", "an internal error occurred (a bug in artseg)"},
+    {ARTSEG_ERR_WRONG_CALL_ORDER, "wrong_call_order",
+     "the call came out of order (set the background before pushing frames)"},
+    {ARTSEG_ERR_TOO_FEW_FRAMES, "too_few_frames", "fewer usable frames than an estimate needs"},
+    {ARTSEG_ERR_NO_HAND, "no_hand", "the hand was not detected in enough frames"},
+    {ARTSEG_ERR_NOT_CONVERGED, "not_converged", "the depth alignment did not converge"},
+    {ARTSEG_ERR_NO_SEGMENTATION, "no_segmentation",
+     "no moving part attached to the hand was found"},
+    {ARTSEG_ERR_FRAME_NOT_BUFFERED, "frame_not_buffered",
+     "that frame is no longer buffered: hand its depth in again"},
 };
 
 static_assert(sizeof(kStatusTable) / sizeof(kStatusTable[0]) == ARTSEG_STATUS_COUNT,

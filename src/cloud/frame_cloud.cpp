@@ -3,33 +3,10 @@
 #include <cmath>
 #include <limits>
 
+#include "cloud/voxel_key.hpp"
+
 namespace artseg::cloud {
 namespace {
-
-constexpr int64_t kEmptyKey = std::numeric_limits<int64_t>::min();
-
-size_t next_power_of_two(size_t n) {
-  size_t p = 1;
-  while (p < n) p <<= 1;
-  return p;
-}
-
-int64_t voxel_key(const Vec3f& p, float inverse_voxel) {
-  // 21 bits per axis with an offset: +-10 km at 1 cm, far beyond any depth camera.
-  const auto cell = [inverse_voxel](float x) {
-    const auto i = static_cast<int64_t>(std::floor(x * inverse_voxel)) + (int64_t{1} << 20);
-    return i & ((int64_t{1} << 21) - 1);
-  };
-  return (cell(p.x()) << 42) | (cell(p.y()) << 21) | cell(p.z());
-}
-
-uint64_t hash_key(int64_t key) {
-  auto x = static_cast<uint64_t>(key);
-  x ^= x >> 33;
-  x *= 0xff51afd7ed558ccdULL;
-  x ^= x >> 33;
-  return x;
-}
 
 // One voxelisation pass; false when the voxels outnumber the capacity.
 bool voxelise(const DepthView& depth, Span<const PixelLabel> labels, const RayTable& rays,

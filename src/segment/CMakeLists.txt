@@ -1,1 +1,1 @@
-target_sources(artseg_objects PRIVATE candidates.cpp clustering.cpp)
+target_sources(artseg_objects PRIVATE candidates.cpp clustering.cpp part_mask.cpp)

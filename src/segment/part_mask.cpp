@@ -1,0 +1,52 @@
+#include "segment/part_mask.hpp"
+
+namespace artseg::segment {
+
+Box3f part_bounds(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags, float margin_m) {
+  Box3f box;
+  for (size_t k = 0; k < reference.count; ++k) {
+    if (part_flags[k] == 0) continue;
+    box.low = box.low.cwiseMin(reference.positions_m[k]);
+    box.high = box.high.cwiseMax(reference.positions_m[k]);
+  }
+  box.low.array() -= margin_m;
+  box.high.array() += margin_m;
+  return box;
+}
+
+size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> labels,
+                 const cloud::RayTable& rays, const cloud::LabelSettings& range,
+                 const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
+                 const Box3f& part_box, const geometry::RigidMotion& T_ref_frame, float tau_m,
+                 Span<uint8_t> mask_out) {
+  const Eigen::Matrix3f rotation = T_ref_frame.rotation.cast<float>();
+  const Eigen::Vector3f translation = T_ref_frame.translation.cast<float>();
+  size_t count = 0;
+  for (int v = 0; v < depth.height; ++v) {
+    for (int u = 0; u < depth.width; ++u) {
+      const size_t pixel = static_cast<size_t>(v) * static_cast<size_t>(depth.width) + static_cast<size_t>(u);
+      mask_out[pixel] = 0;
+      const cloud::PixelLabel label = labels[pixel];
+      if (label != cloud::PixelLabel::kStatic && label != cloud::PixelLabel::kDynamic) continue;
+      const float z = cloud::depth_or_zero_m(depth.at(u, v), depth.unit_m, range);
+      if (z <= 0.0f) continue;
+      const Eigen::Vector3f x = rays.point(pixel, z);
+      const Eigen::Vector3f x_ref = rotation * x + translation;
+      if (!part_box.contains(x_ref)) continue;
+      const cloud::Neighbor moved = reference.tree.nearest(x_ref, tau_m);
+      if (!moved.found() || part_flags[static_cast<size_t>(moved.index)] == 0) continue;
+      if (label == cloud::PixelLabel::kStatic) {
+        const cloud::Neighbor still = reference.tree.nearest(x, tau_m);
+        if (still.found() && part_flags[static_cast<size_t>(still.index)] == 0 &&
+            still.squared_distance_m2 < moved.squared_distance_m2) {
+          continue;  // the static scene explains it better
+        }
+      }
+      mask_out[pixel] = 255;
+      ++count;
+    }
+  }
+  return count;
+}
+
+}  // namespace artseg::segment

@@ -1,0 +1,37 @@
+// The moving part's pixels in any frame (ALGORITHM.md stage 5, last point): a
+// pixel is on the part when its point, moved back to the reference by the
+// frame's state, lies on the segmented part, unless the pixel is static and
+// its point, left where it is, lies on the non-part scene (explained by the
+// static scene).
+#pragma once
+
+#include <cstdint>
+
+#include "cloud/frame_cloud.hpp"
+#include "geometry/rigid_motion.hpp"
+#include "util/span.hpp"
+
+namespace artseg::segment {
+
+struct Box3f {
+  Eigen::Vector3f low = Eigen::Vector3f::Constant(1e30f);
+  Eigen::Vector3f high = Eigen::Vector3f::Constant(-1e30f);
+  bool contains(const Eigen::Vector3f& p) const {
+    return (p.array() >= low.array()).all() && (p.array() <= high.array()).all();
+  }
+};
+
+// The bounding box of the reference points with part_flags set, grown by margin_m.
+Box3f part_bounds(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags, float margin_m);
+
+// Writes 255 (part) or 0 for every pixel of the frame to mask_out (width *
+// height entries) and returns the part's pixel count. labels are the frame's
+// label_pixels() output; T_ref_frame moves the frame's points back to the
+// reference, T(J, -m_frame).
+size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> labels,
+                 const cloud::RayTable& rays, const cloud::LabelSettings& range,
+                 const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
+                 const Box3f& part_box, const geometry::RigidMotion& T_ref_frame, float tau_m,
+                 Span<uint8_t> mask_out);
+
+}  // namespace artseg::segment
