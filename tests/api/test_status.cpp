@@ -22,7 +22,7 @@ TEST_CASE("every status has a distinct name and a sentence") {
 }
 
 TEST_CASE("out-of-range status codes get a placeholder, not a crash") {
-  CHECK(std::string(artseg_status_name(static_cast<artseg_status>(15))) == "unknown_status");
+  CHECK(std::string(artseg_status_name(ARTSEG_STATUS_COUNT)) == "unknown_status");
   CHECK(std::string(artseg_status_string(ARTSEG_STATUS_COUNT)) == "unknown status code");
   CHECK(std::string(artseg_joint_type_name(static_cast<artseg_joint_type>(3))) == "unknown");
   CHECK(std::string(artseg_joint_type_name(ARTSEG_JOINT_REVOLUTE)) == "revolute");
