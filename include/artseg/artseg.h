@@ -118,6 +118,80 @@ typedef struct artseg_config_t {
   double revolute_min_radius_m;
   /* The trajectory must span at least this distance to tell a joint. Default 0.02 m. */
   double min_motion_m;
+
+  /* --- Estimator (ALGORITHM.md stages 0-7); buffers are sized from these --- */
+  /* Frames buffered for the alignment (paper SIV: 15). Range 2..15. */
+  uint32_t max_frames;
+  /* Points kept per buffered frame after voxel downsampling. Default 12000. */
+  uint32_t max_points_per_frame;
+  /* Alignment query points per frame (dynamic points at query_voxel_m). Default 256. */
+  uint32_t max_queries_per_frame;
+  /* Pushed frames remembered (hand position, state); beyond it the records are thinned. Default 4096. */
+  uint32_t max_frame_records;
+  /* Voxel edge of the stored clouds, m. Default 0.015. */
+  double cloud_voxel_m;
+  /* Voxel edge of the alignment's query points, m. Default 0.05 (authors). */
+  double query_voxel_m;
+  /* Points farther than this from the hand are not kept, m. Default 1.2. */
+  double roi_radius_m;
+  /* Valid depth range, m. Defaults 0.3 and 4.5 (Kinect v2). */
+  double min_depth_m;
+  double max_depth_m;
+  /* Static pixel threshold: max(static_min_threshold_m, static_sigma_factor * sigma_z(z)).
+   * Defaults 0.02 m (authors) and 3. */
+  double static_min_threshold_m;
+  double static_sigma_factor;
+  /* The person mask is grown by this many pixels. Default 4 (authors). */
+  uint32_t person_grow_px;
+  /* Normals: half the smoothing window, px (authors: 10 px window), and the
+   * largest depth change across it relative to depth (authors: 0.1). */
+  uint32_t normal_half_window_px;
+  double normal_max_depth_change;
+  /* Hand keypoints: minimum confidence, minimum valid keypoints for a detected
+   * hand (authors: more than 10), depth look-up window half-width px. */
+  double keypoint_min_confidence;
+  uint32_t hand_min_keypoints;
+  uint32_t hand_depth_window_px;
+  /* Eq. 6: C of the hand-distance weight, m. Default 0.2 (paper). */
+  double hand_weight_c_m;
+  /* Alignment schedule (authors): outer iterations 10, gate 0.5 m -> 0.05 m,
+   * the first 7 iterations pair only the reference and adjacent frames,
+   * Cauchy scale 0.03 m; LM iterations per outer iteration 10. */
+  uint32_t icp_iterations;
+  double icp_gate_start_m;
+  double icp_gate_end_m;
+  uint32_t icp_local_iterations;
+  double icp_loss_scale_m;
+  uint32_t lm_iterations;
+  /* 1: point-to-plane residuals where a normal exists (the default); 0: the
+   * paper's point-to-point Eq. 5. */
+  uint32_t point_to_plane;
+  /* Segmentation: tau of the first and the later passes, m (paper: 0.05, 0.03);
+   * grazing limit (ray . normal above it: skipped; -0.25); normal agreement
+   * (dot at most this: 1 m^2 penalty; 0.92); clustering tolerance m (0.015),
+   * minimum cluster size (30 points), attachment distance to the hand m (0.10). */
+  double segment_tau_first_m;
+  double segment_tau_m;
+  double segment_grazing_dot;
+  double segment_normal_dot;
+  double cluster_tolerance_m;
+  uint32_t cluster_min_points;
+  double cluster_attach_m;
+  /* Refinement (Eqs. 8-10): rounds (2), lambda (0.01), gate m 0.04 -> 0.01 over
+   * refine_iterations (10), at most refine_max_points segmented points per round
+   * (evenly thinned), Cauchy scale of the hand term m (0.05). */
+  uint32_t refine_rounds;
+  double refine_lambda;
+  double refine_gate_start_m;
+  double refine_gate_end_m;
+  uint32_t refine_iterations;
+  uint32_t refine_max_points;
+  double hand_loss_scale_m;
+  /* Below this type confidence the depth alignment decides the type by
+   * fitting both. Default 0.9. Range [0.5, 1]. */
+  double type_depth_check_below;
+  /* Frames (with a detected hand) an estimate needs at least. Default 3. */
+  uint32_t min_frames;
 } artseg_config_t;
 
 /* Fills *config with the defaults. NULL is ignored. */
@@ -178,6 +252,128 @@ typedef struct artseg_track_fit_t {
 ARTSEG_API artseg_status artseg_fit_track(const artseg_config_t* config, const double* points_xyz,
                                           size_t point_count, double* states_out,
                                           artseg_track_fit_t* result);
+
+
+/* ------------------------------------------------------------------------ */
+/* The estimator: depth frames + hand keypoints -> joint, states, part masks */
+/* ------------------------------------------------------------------------ */
+
+/* The depth camera. Pixels are row-major; depth counts are uint16, metres =
+ * count * depth_unit_m, 0 = no measurement. */
+typedef struct artseg_camera_t {
+  uint32_t width;
+  uint32_t height;
+  double fx, fy, cx, cy;
+  double distortion[5]; /* Brown-Conrady k1 k2 p1 p2 k3 (OpenCV order); zeros = none */
+  double depth_unit_m;  /* 0.001 for millimetres */
+} artseg_camera_t;
+
+/* Opaque. One estimator serves one manipulation; it is not thread-safe, but
+ * different estimators may be used from different threads at once. */
+typedef struct artseg_estimator artseg_estimator;
+
+#define ARTSEG_HAND_KEYPOINTS 21
+#define ARTSEG_MAX_FRAMES 15
+
+/* Milliseconds spent per stage (0 when no clock is set). */
+typedef struct artseg_timing_t {
+  double push_labels_ms;   /* summed over pushes: labels */
+  double push_cloud_ms;    /* back-projection, normals, voxels, tree */
+  double push_total_ms;
+  double initial_fit_ms;   /* estimate: hand-track fit */
+  double alignment_ms;
+  double segmentation_ms;
+  double refinement_ms;
+  double estimate_total_ms;
+} artseg_timing_t;
+
+typedef struct artseg_result_t {
+  artseg_joint_type type;
+  double type_confidence;   /* in [0.5, 1] */
+  double axis_direction[3]; /* unit; prismatic: opening motion; revolute: right-hand rule */
+  double axis_point[3];     /* revolute: axis point with direction . point = 0; prismatic: 0 */
+  double range[2];          /* smallest and largest state over the pushed frames */
+  double residual_m;        /* RMS alignment residual of the final refinement */
+  uint32_t iterations;      /* LM iterations over all stages */
+  double direction_uncertainty_deg; /* 1-sigma, from the final normal equations */
+  double point_uncertainty_m;       /* 1-sigma (revolute) */
+  uint32_t frames_used;             /* buffered frames in the alignment */
+  int64_t frames_used_index[ARTSEG_MAX_FRAMES]; /* their push indices, increasing */
+  size_t segmented_points;          /* reference points on the part */
+  artseg_timing_t timing;
+} artseg_result_t;
+
+/* Bytes an estimator needs for this config and camera (everything it will
+ * ever use: no allocation happens after artseg_create). 0 when the config or
+ * camera is invalid or NULL. */
+ARTSEG_API size_t artseg_memory_required(const artseg_config_t* config,
+                                         const artseg_camera_t* camera);
+
+/* Creates an estimator in buffer (at least artseg_memory_required bytes, any
+ * alignment; the caller keeps ownership and must keep it alive and untouched
+ * until artseg_destroy), or, with buffer NULL, in one allocation of its own.
+ * config NULL means the defaults. *estimator_out is set on ARTSEG_OK.
+ * Errors: ARTSEG_ERR_NULL_ARGUMENT, ARTSEG_ERR_INVALID_CONFIG,
+ * ARTSEG_ERR_INVALID_ARGUMENT (camera), ARTSEG_ERR_BUFFER_TOO_SMALL,
+ * ARTSEG_ERR_OUT_OF_MEMORY. */
+ARTSEG_API artseg_status artseg_create(const artseg_config_t* config, const artseg_camera_t* camera,
+                                       void* buffer, size_t buffer_bytes,
+                                       artseg_estimator** estimator_out);
+
+/* Frees what artseg_create allocated (nothing when the caller gave the
+ * buffer). NULL is ignored. */
+ARTSEG_API void artseg_destroy(artseg_estimator* estimator);
+
+/* A clock for the per-stage timing: now_s(user) returns seconds from any
+ * fixed origin. NULL disables timing. The port layer offers a POSIX one. */
+ARTSEG_API artseg_status artseg_set_clock(artseg_estimator* estimator, double (*now_s)(void* user),
+                                          void* user);
+
+/* The scene before the manipulation, nobody in view, the part at state 0.
+ * depth: height rows of stride_px >= width counts; copied, caller keeps it.
+ * Setting it again starts a new manipulation (frames are forgotten). */
+ARTSEG_API artseg_status artseg_set_background(artseg_estimator* estimator, const uint16_t* depth,
+                                               size_t stride_px);
+
+/* One frame of the manipulation, in time order. keypoints: NULL (no
+ * detection) or 63 floats, 21 x (u, v, confidence) in depth pixels, OpenPose
+ * hand order. person_mask: NULL or height rows of mask_stride bytes, non-zero
+ * = person. All inputs are copied. Returns ARTSEG_ERR_WRONG_CALL_ORDER before
+ * a background. A frame whose hand is not detected is still counted (and gets
+ * a state from its neighbours), but is not buffered. */
+ARTSEG_API artseg_status artseg_push_frame(artseg_estimator* estimator, const uint16_t* depth,
+                                           size_t stride_px, const float* keypoints,
+                                           const uint8_t* person_mask, size_t mask_stride,
+                                           double timestamp_s);
+
+/* Frames pushed since the background. */
+ARTSEG_API size_t artseg_frame_count(const artseg_estimator* estimator);
+
+/* Estimates from the frames pushed so far (callable any time; it allocates
+ * nothing). On ARTSEG_OK fills *result; otherwise *result is zeroed with type
+ * UNKNOWN. Errors: ARTSEG_ERR_WRONG_CALL_ORDER (no background),
+ * ARTSEG_ERR_TOO_FEW_FRAMES, ARTSEG_ERR_NO_HAND, ARTSEG_ERR_DEGENERATE_MOTION,
+ * ARTSEG_ERR_NOT_CONVERGED, ARTSEG_ERR_NO_SEGMENTATION. */
+ARTSEG_API artseg_status artseg_estimate(artseg_estimator* estimator, artseg_result_t* result);
+
+/* The joint state of pushed frame frame_index (0 = the first after the
+ * background) from the last successful estimate: the aligned state for a
+ * buffered frame, else one from its hand position under the joint. */
+ARTSEG_API artseg_status artseg_frame_state(const artseg_estimator* estimator, size_t frame_index,
+                                            double* state_out);
+
+/* The part mask (255 = part, 0 = not) of pushed frame frame_index from the last
+ * estimate, into height rows of mask_stride bytes. Buffered frames only:
+ * ARTSEG_ERR_FRAME_NOT_BUFFERED otherwise (use artseg_mask_from_depth). */
+ARTSEG_API artseg_status artseg_frame_mask(artseg_estimator* estimator, size_t frame_index,
+                                           uint8_t* mask_out, size_t mask_stride);
+
+/* The part mask of a frame handed in again (depth, optional person mask, and
+ * its state from artseg_frame_state), for frames no longer buffered. */
+ARTSEG_API artseg_status artseg_mask_from_depth(artseg_estimator* estimator, const uint16_t* depth,
+                                                size_t stride_px, const uint8_t* person_mask,
+                                                size_t mask_stride, double state,
+                                                uint8_t* mask_out, size_t out_stride);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -36,6 +36,11 @@ class Checker {
       fail("%s (%g) must be less than %s (%g)", small_field, small, large_field, large);
     }
   }
+  void in_range(const char* field, double value, double min_value, double max_value) {
+    if (!failed_ && !(std::isfinite(value) && value >= min_value && value <= max_value)) {
+      fail("%s must be in [%g, %g] (got %g)", field, min_value, max_value, value);
+    }
+  }
   bool failed() const { return failed_; }
 
  private:
@@ -65,6 +70,48 @@ extern "C" void artseg_config_default(artseg_config_t* config) {
   config->revolute_max_radius_m = 1.5;  // beyond any real door, lid or oven door
   config->revolute_min_radius_m = 0.03;
   config->min_motion_m = 0.02;
+  // ALGORITHM.md stages 0-7.
+  config->max_frames = 15;  // paper SIV
+  config->max_points_per_frame = 12000;
+  config->max_queries_per_frame = 256;
+  config->max_frame_records = 4096;
+  config->cloud_voxel_m = 0.015;
+  config->query_voxel_m = 0.05;  // authors
+  config->roi_radius_m = 1.2;
+  config->min_depth_m = 0.3;
+  config->max_depth_m = 4.5;  // Kinect v2 range
+  config->static_min_threshold_m = 0.02;  // authors
+  config->static_sigma_factor = 3.0;
+  config->person_grow_px = 4;  // authors
+  config->normal_half_window_px = 5;  // authors: 10 px window
+  config->normal_max_depth_change = 0.1;  // authors
+  config->keypoint_min_confidence = 0.05;
+  config->hand_min_keypoints = 11;  // authors: more than 10 of 21
+  config->hand_depth_window_px = 3;
+  config->hand_weight_c_m = 0.2;  // paper, Eq. 6
+  config->icp_iterations = 10;  // authors
+  config->icp_gate_start_m = 0.5;
+  config->icp_gate_end_m = 0.05;
+  config->icp_local_iterations = 7;
+  config->icp_loss_scale_m = 0.03;
+  config->lm_iterations = 10;
+  config->point_to_plane = 1;
+  config->segment_tau_first_m = 0.05;  // paper SIII-C
+  config->segment_tau_m = 0.03;
+  config->segment_grazing_dot = -0.25;  // authors (~75 degrees)
+  config->segment_normal_dot = 0.92;   // authors (~23 degrees)
+  config->cluster_tolerance_m = 0.015;  // authors
+  config->cluster_min_points = 30;
+  config->cluster_attach_m = 0.10;  // authors
+  config->refine_rounds = 2;  // paper SII-A
+  config->refine_lambda = 0.01;  // paper, Eq. 10
+  config->refine_gate_start_m = 0.04;  // authors
+  config->refine_gate_end_m = 0.01;
+  config->refine_iterations = 10;
+  config->refine_max_points = 1500;
+  config->hand_loss_scale_m = 0.05;
+  config->type_depth_check_below = 0.9;
+  config->min_frames = 3;
 }
 
 extern "C" artseg_status artseg_config_validate(const artseg_config_t* config, char* message,
@@ -86,5 +133,47 @@ extern "C" artseg_status artseg_config_validate(const artseg_config_t* config, c
   check.less("revolute_min_radius_m", config->revolute_min_radius_m, "revolute_max_radius_m",
              config->revolute_max_radius_m);
   check.positive("min_motion_m", config->min_motion_m, 100.0);
+  check.count("max_frames", config->max_frames, 2, 15);
+  check.count("max_points_per_frame", config->max_points_per_frame, 100, 1000000);
+  check.count("max_queries_per_frame", config->max_queries_per_frame, 8, 100000);
+  check.count("max_frame_records", config->max_frame_records, 16, 10000000);
+  check.positive("cloud_voxel_m", config->cloud_voxel_m, 1.0);
+  check.positive("query_voxel_m", config->query_voxel_m, 1.0);
+  check.positive("roi_radius_m", config->roi_radius_m, 100.0);
+  check.positive("min_depth_m", config->min_depth_m, 100.0);
+  check.positive("max_depth_m", config->max_depth_m, 100.0);
+  check.less("min_depth_m", config->min_depth_m, "max_depth_m", config->max_depth_m);
+  check.positive("static_min_threshold_m", config->static_min_threshold_m, 1.0);
+  check.positive("static_sigma_factor", config->static_sigma_factor, 100.0);
+  check.count("person_grow_px", config->person_grow_px, 0, 64);
+  check.count("normal_half_window_px", config->normal_half_window_px, 1, 64);
+  check.positive("normal_max_depth_change", config->normal_max_depth_change, 10.0);
+  check.fraction("keypoint_min_confidence", config->keypoint_min_confidence);
+  check.count("hand_min_keypoints", config->hand_min_keypoints, 1, 21);
+  check.count("hand_depth_window_px", config->hand_depth_window_px, 0, 7);
+  check.positive("hand_weight_c_m", config->hand_weight_c_m, 100.0);
+  check.count("icp_iterations", config->icp_iterations, 1, 1000);
+  check.positive("icp_gate_start_m", config->icp_gate_start_m, 100.0);
+  check.positive("icp_gate_end_m", config->icp_gate_end_m, 100.0);
+  check.count("icp_local_iterations", config->icp_local_iterations, 0, 1000);
+  check.positive("icp_loss_scale_m", config->icp_loss_scale_m, 10.0);
+  check.count("lm_iterations", config->lm_iterations, 1, 1000);
+  check.count("point_to_plane", config->point_to_plane, 0, 1);
+  check.positive("segment_tau_first_m", config->segment_tau_first_m, 10.0);
+  check.positive("segment_tau_m", config->segment_tau_m, 10.0);
+  check.in_range("segment_grazing_dot", config->segment_grazing_dot, -1.0, 1.0);
+  check.in_range("segment_normal_dot", config->segment_normal_dot, -1.0, 1.0);
+  check.positive("cluster_tolerance_m", config->cluster_tolerance_m, 10.0);
+  check.count("cluster_min_points", config->cluster_min_points, 1, 1000000);
+  check.positive("cluster_attach_m", config->cluster_attach_m, 10.0);
+  check.count("refine_rounds", config->refine_rounds, 0, 10);
+  check.in_range("refine_lambda", config->refine_lambda, 0.0, 1e6);
+  check.positive("refine_gate_start_m", config->refine_gate_start_m, 10.0);
+  check.positive("refine_gate_end_m", config->refine_gate_end_m, 10.0);
+  check.count("refine_iterations", config->refine_iterations, 1, 1000);
+  check.count("refine_max_points", config->refine_max_points, 10, 1000000);
+  check.positive("hand_loss_scale_m", config->hand_loss_scale_m, 10.0);
+  check.in_range("type_depth_check_below", config->type_depth_check_below, 0.5, 1.0);
+  check.count("min_frames", config->min_frames, 2, 15);
   return check.failed() ? ARTSEG_ERR_INVALID_CONFIG : ARTSEG_OK;
 }

@@ -1,0 +1,517 @@
+#include "pipeline/estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <Eigen/Eigenvalues>
+
+#include "align/icp.hpp"
+#include "cloud/labels.hpp"
+#include "cloud/queries.hpp"
+#include "segment/candidates.hpp"
+#include "segment/clustering.hpp"
+
+namespace artseg::pipeline {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+// Milliseconds since `start` on the clock.
+double elapsed_ms(const Clock& clock, double start_s) { return 1e3 * (clock.now() - start_s); }
+
+artseg_joint_type to_c_type(geometry::JointType type) {
+  return type == geometry::JointType::kPrismatic ? ARTSEG_JOINT_PRISMATIC : ARTSEG_JOINT_REVOLUTE;
+}
+
+// The alternative joint of the other type, from the same hand track, for the
+// depth check of an ambiguous type decision; false when none can be made.
+bool alternative_joint(const fit::TrackFit& track, const Vec3* points, size_t n,
+                       geometry::Joint& out) {
+  if (n < 2) return false;
+  if (track.joint.type == geometry::JointType::kRevolute) {
+    Vec3 direction = track.line.line.direction;
+    if (direction.dot(points[n - 1] - points[0]) < 0.0) direction = -direction;
+    out = geometry::Joint::prismatic(direction);
+    return true;
+  }
+  if (track.circle.status != fit::FitStatus::kOk) return false;
+  const fit::Circle3& circle = track.circle.circle;
+  Vec3 axis = circle.normal;
+  // Right-hand rule of the motion from the first to the last point.
+  if (axis.dot((points[0] - circle.centre).cross(points[n - 1] - circle.centre)) < 0.0) axis = -axis;
+  out = geometry::Joint::revolute(axis, circle.centre);
+  return true;
+}
+
+// 1-sigma direction and point uncertainty from the final normal equations.
+void uncertainty(const solve::LmResult& lm, geometry::JointType type, int dim, artseg_result_t& r) {
+  r.direction_uncertainty_deg = 0.0;
+  r.point_uncertainty_m = 0.0;
+  if (lm.residual_count <= dim || lm.normal_matrix.rows() != dim || dim < 2) return;
+  const double sigma2 = 2.0 * lm.final_cost / static_cast<double>(lm.residual_count - dim);
+  Eigen::FullPivLU<solve::ParamMatrix> lu(lm.normal_matrix);
+  if (!lu.isInvertible()) return;
+  const solve::ParamMatrix covariance = sigma2 * lu.inverse();
+  const Eigen::Matrix2d direction_block = covariance.topLeftCorner<2, 2>();
+  const double direction_var = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(direction_block).eigenvalues().maxCoeff();
+  r.direction_uncertainty_deg = std::sqrt(std::max(0.0, direction_var)) * kRadToDeg;
+  if (type == geometry::JointType::kRevolute && dim >= 4) {
+    const Eigen::Matrix2d point_block = covariance.block<2, 2>(2, 2);
+    const double point_var = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(point_block).eigenvalues().maxCoeff();
+    r.point_uncertainty_m = std::sqrt(std::max(0.0, point_var));
+  }
+}
+
+}  // namespace
+
+size_t Estimator::arena_bytes(const EstimatorSettings& settings, const geometry::PinholeCamera& camera) {
+  Arena measuring;
+  Estimator probe(settings, camera, 0.001, measuring);
+  return probe.arena_.high_water();
+}
+
+Estimator::Estimator(const EstimatorSettings& settings, const geometry::PinholeCamera& camera,
+                     double depth_unit_m, Arena arena)
+    : settings_(settings),
+      camera_(camera),
+      depth_unit_m_(depth_unit_m),
+      arena_(arena),
+      policy_(settings.max_frames) {
+  layout(arena_);
+  if (!arena_.measuring() && !arena_.exhausted()) rays_.build(camera_, rays_storage_());
+}
+
+size_t Estimator::pixel_count() const {
+  return static_cast<size_t>(camera_.width) * static_cast<size_t>(camera_.height);
+}
+
+void Estimator::layout(Arena& arena) {
+  const size_t pixels = pixel_count();
+  const size_t capacity = settings_.max_points_per_frame;
+  ray_storage_ = arena.allocate<cloud::Vec2f>(pixels);
+  background_depth_ = arena.allocate<uint16_t>(pixels);
+  background_cloud_.reserve(arena, capacity);
+  for (int s = 0; s < settings_.max_frames; ++s) {
+    Slot& slot = slots_[static_cast<size_t>(s)];
+    slot.depth = arena.allocate<uint16_t>(pixels);
+    slot.person_bits = arena.allocate<uint8_t>((pixels + 7) / 8);
+    slot.cloud.reserve(arena, capacity);
+    slot.queries = arena.allocate<uint32_t>(settings_.max_queries_per_frame);
+  }
+  records_ = arena.allocate<FrameRecord>(settings_.max_frame_records);
+  labels_ = arena.allocate<cloud::PixelLabel>(pixels);
+  pixel_scratch_ = arena.allocate<uint8_t>(pixels);
+  person_scratch_ = arena.allocate<uint8_t>(pixels);
+  voxels_.reserve(arena, capacity);
+  fit_scratch_ = arena.allocate<unsigned char>(fit::track_fit_scratch_bytes(settings_.max_frame_records));
+  fit_points_ = arena.allocate<Vec3>(settings_.max_frame_records);
+  fit_states_ = arena.allocate<double>(settings_.max_frame_records);
+  fit_record_ = arena.allocate<size_t>(settings_.max_frame_records);
+  const size_t frames = static_cast<size_t>(settings_.max_frames);
+  const size_t alignment_pairs = frames * frames * settings_.max_queries_per_frame;
+  const size_t refine_pairs =
+      frames * (static_cast<size_t>(settings_.config.refine_max_points) + track::kHandKeypoints);
+  pairs_ = arena.allocate<align::Correspondence>(std::max(alignment_pairs, refine_pairs));
+  part_flags_ = arena.allocate<uint8_t>(capacity);
+  refine_flags_ = arena.allocate<uint8_t>(capacity);
+  cluster_of_ = arena.allocate<int32_t>(capacity);
+  cluster_queue_ = arena.allocate<uint32_t>(capacity);
+}
+
+cloud::DepthView Estimator::view_of(const uint16_t* depth, size_t stride_px) const {
+  return cloud::DepthView{depth, camera_.width, camera_.height, stride_px, depth_unit_m_};
+}
+
+artseg_status Estimator::set_background(const uint16_t* depth, size_t stride_px) {
+  for (int v = 0; v < camera_.height; ++v) {
+    std::memcpy(background_depth_.data() + static_cast<size_t>(v) * static_cast<size_t>(camera_.width),
+                depth + static_cast<size_t>(v) * stride_px, static_cast<size_t>(camera_.width) * sizeof(uint16_t));
+  }
+  background_set_ = true;
+  background_cloud_built_ = false;
+  policy_ = buffer::CoveragePolicy(settings_.max_frames);
+  for (Slot& slot : slots_) slot.frame_index = -1;
+  hand_frames_ = 0;
+  frames_pushed_ = 0;
+  record_count_ = 0;
+  record_stride_ = 1;
+  push_timing_ = artseg_timing_t{};
+  solution_ = Solution{};
+  return ARTSEG_OK;
+}
+
+void Estimator::store_frame(Slot& slot, const uint16_t* depth, size_t stride_px, const uint8_t* person_mask,
+                            size_t mask_stride) {
+  const auto w = static_cast<size_t>(camera_.width);
+  for (int v = 0; v < camera_.height; ++v) {
+    std::memcpy(slot.depth.data() + static_cast<size_t>(v) * w, depth + static_cast<size_t>(v) * stride_px,
+                w * sizeof(uint16_t));
+  }
+  slot.has_person_mask = person_mask != nullptr;
+  std::fill(slot.person_bits.begin(), slot.person_bits.end(), uint8_t{0});
+  if (person_mask == nullptr) return;
+  for (int v = 0; v < camera_.height; ++v) {
+    for (int u = 0; u < camera_.width; ++u) {
+      if (person_mask[static_cast<size_t>(v) * mask_stride + static_cast<size_t>(u)] == 0) continue;
+      const size_t k = static_cast<size_t>(v) * w + static_cast<size_t>(u);
+      slot.person_bits[k / 8] = static_cast<uint8_t>(slot.person_bits[k / 8] | (1u << (k % 8)));
+    }
+  }
+}
+
+void Estimator::unpack_person(const Slot& slot, Span<uint8_t> out) const {
+  for (size_t k = 0; k < pixel_count(); ++k) {
+    out[k] = static_cast<uint8_t>((slot.person_bits[k / 8] >> (k % 8)) & 1u);
+  }
+}
+
+void Estimator::build_cloud(const cloud::DepthView& depth, const cloud::MaskView& person,
+                            const Vec3f* roi_centre, cloud::FrameCloud& out) {
+  const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
+  const double start = clock_.now();
+  cloud::label_pixels(depth, background, person, settings_.cloud.labels, pixel_scratch_, labels_);
+  push_timing_.push_labels_ms += elapsed_ms(clock_, start);
+  const double cloud_start = clock_.now();
+  cloud::build_frame_cloud(depth, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
+                           roi_centre, settings_.cloud, voxels_, out);
+  push_timing_.push_cloud_ms += elapsed_ms(clock_, cloud_start);
+}
+
+void Estimator::add_record(const FrameRecord& record) {
+  if (record.frame_index % record_stride_ != 0) return;
+  if (record_count_ == records_.size()) {
+    // Full: keep every other record (even coverage, like the frame buffer).
+    record_stride_ *= 2;
+    size_t kept = 0;
+    for (size_t k = 0; k < record_count_; ++k) {
+      if (records_[k].frame_index % record_stride_ == 0) records_[kept++] = records_[k];
+    }
+    record_count_ = kept;
+    if (record.frame_index % record_stride_ != 0) return;
+  }
+  records_[record_count_++] = record;
+}
+
+const Estimator::FrameRecord* Estimator::find_record(int64_t frame_index) const {
+  const FrameRecord* begin = records_.data();
+  const FrameRecord* end = records_.data() + record_count_;
+  const FrameRecord* it = std::lower_bound(
+      begin, end, frame_index, [](const FrameRecord& r, int64_t index) { return r.frame_index < index; });
+  return (it != end && it->frame_index == frame_index) ? it : nullptr;
+}
+
+artseg_status Estimator::push_frame(const uint16_t* depth, size_t stride_px, const float* keypoints_uvc,
+                                    const uint8_t* person_mask, size_t mask_stride, double /*timestamp_s*/) {
+  if (!background_set_) return ARTSEG_ERR_WRONG_CALL_ORDER;
+  const double start = clock_.now();
+  const cloud::DepthView view = view_of(depth, stride_px);
+  const cloud::MaskView person{person_mask, camera_.width, camera_.height, mask_stride};
+  const int64_t frame_index = frames_pushed_++;
+  track::HandObservation hand;
+  if (keypoints_uvc != nullptr) {
+    hand = track::observe_hand(view, camera_, keypoints_uvc, person, settings_.hand);
+  }
+  FrameRecord record;
+  record.frame_index = frame_index;
+  record.hand_detected = hand.detected;
+  record.hand_m = hand.centroid_m.cast<float>();
+  add_record(record);
+  if (hand.detected) {
+    const Vec3f hand_m = hand.centroid_m.cast<float>();
+    if (!background_cloud_built_) {
+      // The part at state 0 lies around where the hand first grasps it.
+      const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
+      build_cloud(background, cloud::MaskView{}, &hand_m, background_cloud_);
+      background_cloud_built_ = true;
+    }
+    const int slot_index = policy_.place(hand_frames_++);
+    Slot& slot = slots_[static_cast<size_t>(slot_index)];
+    store_frame(slot, depth, stride_px, person_mask, mask_stride);
+    slot.frame_index = frame_index;
+    slot.hand = hand;
+    build_cloud(view, person, &hand_m, slot.cloud);
+    slot.query_count = cloud::select_queries(slot.cloud, settings_.query_voxel_m, voxels_, slot.queries);
+  }
+  push_timing_.push_total_ms += elapsed_ms(clock_, start);
+  return ARTSEG_OK;
+}
+
+size_t Estimator::segment_pass(const segment::CandidateSettings& candidates, const align::JointEstimate& joint,
+                               Span<const cloud::FrameCloud* const> clouds, const Eigen::Vector3f& hand_ref_m) {
+  const double min_motion = 0.5 * settings_.config.min_motion_m;
+  const size_t n = background_cloud_.count;
+  segment::find_candidates(clouds, joint, candidates,
+                           joint.joint.type == geometry::JointType::kPrismatic ? min_motion : min_motion / 0.5,
+                           part_flags_.first(n));
+  return segment::select_attached_clusters(background_cloud_, hand_ref_m, settings_.clusters,
+                                           segment::ClusterScratch{cluster_of_, cluster_queue_},
+                                           part_flags_.first(n));
+}
+
+artseg_status Estimator::estimate(artseg_result_t& result) {
+  result = artseg_result_t{};
+  if (!background_set_) return ARTSEG_ERR_WRONG_CALL_ORDER;
+  const double start = clock_.now();
+  const artseg_status status = run_pipeline(result);
+  result.timing.estimate_total_ms = elapsed_ms(clock_, start);
+  result.timing.push_labels_ms = push_timing_.push_labels_ms;
+  result.timing.push_cloud_ms = push_timing_.push_cloud_ms;
+  result.timing.push_total_ms = push_timing_.push_total_ms;
+  if (status != ARTSEG_OK) {
+    const artseg_timing_t timing = result.timing;
+    result = artseg_result_t{};
+    result.timing = timing;
+    solution_.valid = false;
+  }
+  return status;
+}
+
+artseg_status Estimator::run_pipeline(artseg_result_t& result) {
+  // The used frames, in time order.
+  std::array<int, buffer::kMaxSlots> used{};
+  int used_count = 0;
+  for (int s = 0; s < settings_.max_frames; ++s) {
+    if (slots_[static_cast<size_t>(s)].frame_index >= 0) used[static_cast<size_t>(used_count++)] = s;
+  }
+  std::sort(used.begin(), used.begin() + used_count, [this](int a, int b) {
+    return slots_[static_cast<size_t>(a)].frame_index < slots_[static_cast<size_t>(b)].frame_index;
+  });
+  if (frames_pushed_ < settings_.min_frames) return ARTSEG_ERR_TOO_FEW_FRAMES;
+  if (used_count < settings_.min_frames) return ARTSEG_ERR_NO_HAND;
+
+  // Stage 2: type and initial joint from the hand track (every recorded hand).
+  double stage_start = clock_.now();
+  size_t n_hand = 0;
+  for (size_t k = 0; k < record_count_; ++k) {
+    if (!records_[k].hand_detected) continue;
+    fit_points_[n_hand] = records_[k].hand_m.cast<double>();
+    fit_record_[n_hand] = k;
+    ++n_hand;
+  }
+  if (static_cast<int>(n_hand) < settings_.min_frames) return ARTSEG_ERR_NO_HAND;
+  const fit::TrackFitScratch scratch = fit::make_track_fit_scratch(fit_scratch_.data(), n_hand);
+  fit::TrackFit track;
+  const artseg_status fit_status =
+      fit::fit_track(fit_points_.data(), n_hand, settings_.config, scratch, fit_states_.data(), &track);
+  if (fit_status != ARTSEG_OK) return fit_status;
+  result.timing.initial_fit_ms = elapsed_ms(clock_, stage_start);
+
+  // Alignment frames: 0 = the background (reference), then the used frames.
+  std::array<align::AlignFrame, align::kMaxAlignFrames> frames{};
+  std::array<const cloud::FrameCloud*, align::kMaxAlignFrames> clouds{};
+  frames[0].cloud = &background_cloud_;
+  clouds[0] = &background_cloud_;
+  const int frame_count = used_count + 1;
+  for (int f = 1; f < frame_count; ++f) {
+    const Slot& slot = slots_[static_cast<size_t>(used[static_cast<size_t>(f - 1)])];
+    align::AlignFrame& frame = frames[static_cast<size_t>(f)];
+    frame.cloud = &slot.cloud;
+    frame.queries = Span<const uint32_t>(slot.queries.data(), slot.query_count);
+    frame.hand_detected = slot.hand.detected;
+    frame.hand_m = slot.hand.centroid_m.cast<float>();
+    clouds[static_cast<size_t>(f)] = &slot.cloud;
+    solution_.align_slot[static_cast<size_t>(f)] = used[static_cast<size_t>(f - 1)];
+  }
+  // Initial states of the used frames: the fitted state of their hand.
+  const auto initial_estimate = [&](const geometry::Joint& joint, const double* states) {
+    align::JointEstimate e;
+    e.joint = joint;
+    e.frame_count = frame_count;
+    for (int f = 1; f < frame_count; ++f) {
+      const Slot& slot = slots_[static_cast<size_t>(used[static_cast<size_t>(f - 1)])];
+      for (size_t p = 0; p < n_hand; ++p) {
+        if (records_[fit_record_[p]].frame_index == slot.frame_index) {
+          e.states_m_or_rad[static_cast<size_t>(f)] = states[p];
+          break;
+        }
+      }
+    }
+    return e;
+  };
+
+  // Stage 4: constrained ICP; an ambiguous type is decided by the depth.
+  stage_start = clock_.now();
+  const Span<const align::AlignFrame> frame_span(frames.data(), static_cast<size_t>(frame_count));
+  align::JointEstimate joint = initial_estimate(track.joint, fit_states_.data());
+  align::IcpReport report = align::align_frames(frame_span, joint, settings_.icp, pairs_);
+  result.type_confidence = track.type_confidence;
+  geometry::Joint other;
+  if (track.type_confidence < settings_.type_depth_check_below &&
+      alternative_joint(track, fit_points_.data(), n_hand, other)) {
+    // fit_states_ is free scratch now: reuse it for the other joint's states.
+    fit::initial_states(fit_points_.data(), n_hand, other, fit_states_.data());
+    align::JointEstimate other_joint = initial_estimate(other, fit_states_.data());
+    const align::IcpReport other_report = align::align_frames(frame_span, other_joint, settings_.icp, pairs_);
+    const auto mean_cost = [](const align::IcpReport& r) {
+      return r.pair_count > 0 ? r.final_cost / static_cast<double>(r.pair_count) : 1e300;
+    };
+    result.iterations += static_cast<uint32_t>(other_report.lm_iterations);
+    if (mean_cost(other_report) < mean_cost(report)) {
+      joint = other_joint;
+      report = other_report;
+      result.type_confidence = 0.5 + 0.5 * (1.0 - track.type_confidence);  // overruled
+    }
+  }
+  result.iterations += static_cast<uint32_t>(report.lm_iterations);
+  result.timing.alignment_ms = elapsed_ms(clock_, stage_start);
+  if (report.pair_count == 0) return ARTSEG_ERR_NOT_CONVERGED;
+
+  // Stage 5: segmentation, then stage 6: two refinement rounds.
+  const auto hand_in_reference = [&](const align::JointEstimate& e) {
+    const geometry::RigidMotion back = e.motion_b_from_a(1, 0);
+    return back.apply(frames[1].hand_m.cast<double>()).cast<float>();
+  };
+  const Span<const cloud::FrameCloud* const> cloud_span(clouds.data(), static_cast<size_t>(frame_count));
+  stage_start = clock_.now();
+  size_t segmented = segment_pass(settings_.candidates_first, joint, cloud_span, hand_in_reference(joint));
+  result.timing.segmentation_ms += elapsed_ms(clock_, stage_start);
+  std::array<refine::FrameHand, align::kMaxAlignFrames> hands{};
+  for (int f = 1; f < frame_count; ++f) {
+    const Slot& slot = slots_[static_cast<size_t>(used[static_cast<size_t>(f - 1)])];
+    refine::FrameHand& h = hands[static_cast<size_t>(f)];
+    h.detected = slot.hand.detected;
+    for (int l = 0; l < track::kHandKeypoints; ++l) {
+      const auto li = static_cast<size_t>(l);
+      h.keypoints_m[li] = slot.hand.keypoints_m[li].cast<float>();
+      h.confidence[li] = slot.hand.valid[li] ? slot.hand.confidence[li] : 0.0f;
+    }
+  }
+  solve::LmResult last_lm = report.last;
+  for (int round = 0; round < settings_.refine_rounds && segmented > 0; ++round) {
+    stage_start = clock_.now();
+    // At most refine_max_points segmented points, evenly thinned.
+    const size_t n = background_cloud_.count;
+    const size_t stride = (segmented + settings_.config.refine_max_points - 1) / settings_.config.refine_max_points;
+    size_t seen = 0;
+    for (size_t k = 0; k < n; ++k) {
+      refine_flags_[k] = (part_flags_[k] != 0 && (seen++ % std::max<size_t>(stride, 1)) == 0) ? 1 : 0;
+    }
+    const align::IcpReport refined = refine::refine_joint(
+        cloud_span, Span<const uint8_t>(refine_flags_.data(), n),
+        Span<const refine::FrameHand>(hands.data(), static_cast<size_t>(frame_count)), settings_.refine, joint,
+        pairs_);
+    result.iterations += static_cast<uint32_t>(refined.lm_iterations);
+    if (refined.pair_count > 0) {
+      last_lm = refined.last;
+      report = refined;
+    }
+    result.timing.refinement_ms += elapsed_ms(clock_, stage_start);
+    stage_start = clock_.now();
+    segmented = segment_pass(settings_.candidates, joint, cloud_span, hand_in_reference(joint));
+    result.timing.segmentation_ms += elapsed_ms(clock_, stage_start);
+  }
+  if (segmented == 0) return ARTSEG_ERR_NO_SEGMENTATION;
+
+  // Stage 7: the result.
+  const geometry::Joint& j = joint.joint;
+  result.type = to_c_type(j.type);
+  for (int a = 0; a < 3; ++a) {
+    result.axis_direction[a] = j.direction[a];
+    result.axis_point[a] = j.type == geometry::JointType::kRevolute ? j.point[a] : 0.0;
+  }
+  result.residual_m = report.pair_count > 0
+                          ? std::sqrt(2.0 * report.final_cost / static_cast<double>(report.pair_count))
+                          : 0.0;
+  uncertainty(last_lm, j.type, last_lm.normal_matrix.rows(), result);
+  result.frames_used = static_cast<uint32_t>(used_count);
+  for (int f = 0; f < used_count; ++f) {
+    result.frames_used_index[f] = slots_[static_cast<size_t>(used[static_cast<size_t>(f)])].frame_index;
+  }
+  result.segmented_points = segmented;
+  solution_.valid = true;
+  solution_.joint = joint;
+  solution_.part_box = segment::part_bounds(background_cloud_, part_flags_.first(background_cloud_.count),
+                                            static_cast<float>(settings_.candidates.tau_m));
+  fill_states(joint, 1);
+  double low = 0.0, high = 0.0;
+  for (size_t k = 0; k < record_count_; ++k) {
+    if (!records_[k].state_valid) continue;
+    low = std::min(low, records_[k].state);
+    high = std::max(high, records_[k].state);
+  }
+  result.range[0] = low;
+  result.range[1] = high;
+  return ARTSEG_OK;
+}
+
+void Estimator::fill_states(const align::JointEstimate& joint, int anchor_align_frame) {
+  // Buffered frames: their aligned state. Others: the anchor's state plus the
+  // state that maps their hand onto the anchor's hand under the final joint.
+  const Slot& anchor = slots_[static_cast<size_t>(solution_.align_slot[static_cast<size_t>(anchor_align_frame)])];
+  const double anchor_state = joint.states_m_or_rad[static_cast<size_t>(anchor_align_frame)];
+  for (size_t k = 0; k < record_count_; ++k) {
+    FrameRecord& record = records_[k];
+    record.state_valid = false;
+    for (int f = 1; f < joint.frame_count; ++f) {
+      const Slot& slot = slots_[static_cast<size_t>(solution_.align_slot[static_cast<size_t>(f)])];
+      if (slot.frame_index == record.frame_index) {
+        record.state = joint.states_m_or_rad[static_cast<size_t>(f)];
+        record.state_valid = true;
+      }
+    }
+    if (record.state_valid || !record.hand_detected) continue;
+    const Vec3 pair[2] = {anchor.hand.centroid_m, record.hand_m.cast<double>()};
+    double states[2] = {0.0, 0.0};
+    fit::initial_states(pair, 2, joint.joint, states);
+    record.state = anchor_state + states[1];
+    record.state_valid = true;
+  }
+  // Frames without a hand: the state of the nearest earlier record that has one.
+  double last = 0.0;
+  for (size_t k = 0; k < record_count_; ++k) {
+    if (records_[k].state_valid) {
+      last = records_[k].state;
+    } else {
+      records_[k].state = last;
+      records_[k].state_valid = true;
+    }
+  }
+}
+
+artseg_status Estimator::frame_state(size_t frame_index, double& state) const {
+  if (!solution_.valid) return ARTSEG_ERR_WRONG_CALL_ORDER;
+  if (frame_index >= static_cast<size_t>(frames_pushed_)) return ARTSEG_ERR_INVALID_ARGUMENT;
+  const FrameRecord* record = find_record(static_cast<int64_t>(frame_index));
+  if (record == nullptr) return ARTSEG_ERR_FRAME_NOT_BUFFERED;
+  state = record->state;
+  return ARTSEG_OK;
+}
+
+artseg_status Estimator::frame_mask(size_t frame_index, uint8_t* mask_out, size_t mask_stride) {
+  if (!solution_.valid) return ARTSEG_ERR_WRONG_CALL_ORDER;
+  if (frame_index >= static_cast<size_t>(frames_pushed_)) return ARTSEG_ERR_INVALID_ARGUMENT;
+  for (const Slot& slot : slots_) {
+    if (slot.frame_index != static_cast<int64_t>(frame_index)) continue;
+    double state = 0.0;
+    const artseg_status status = frame_state(frame_index, state);
+    if (status != ARTSEG_OK) return status;
+    unpack_person(slot, person_scratch_);
+    return mask_from_depth(slot.depth.data(), static_cast<size_t>(camera_.width),
+                           slot.has_person_mask ? person_scratch_.data() : nullptr,
+                           static_cast<size_t>(camera_.width), state, mask_out, mask_stride);
+  }
+  return ARTSEG_ERR_FRAME_NOT_BUFFERED;
+}
+
+artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px, const uint8_t* person_mask,
+                                         size_t mask_stride, double state, uint8_t* mask_out, size_t out_stride) {
+  if (!solution_.valid) return ARTSEG_ERR_WRONG_CALL_ORDER;
+  const cloud::DepthView view = view_of(depth, stride_px);
+  const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
+  cloud::label_pixels(view, background, cloud::MaskView{person_mask, camera_.width, camera_.height, mask_stride},
+                      settings_.cloud.labels, pixel_scratch_, labels_);
+  const geometry::RigidMotion T_ref_frame = geometry::joint_motion(solution_.joint.joint, -state);
+  // The mask is computed densely into pixel_scratch_, then copied with the caller's stride.
+  segment::part_mask(view, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
+                     settings_.cloud.labels, background_cloud_, part_flags_.first(background_cloud_.count),
+                     solution_.part_box, T_ref_frame, static_cast<float>(settings_.candidates.tau_m),
+                     pixel_scratch_);
+  const auto w = static_cast<size_t>(camera_.width);
+  for (int v = 0; v < camera_.height; ++v) {
+    std::memcpy(mask_out + static_cast<size_t>(v) * out_stride, pixel_scratch_.data() + static_cast<size_t>(v) * w, w);
+  }
+  return ARTSEG_OK;
+}
+
+}  // namespace artseg::pipeline

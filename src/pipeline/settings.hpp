@@ -1,0 +1,36 @@
+// The stage settings of one estimator, derived once from artseg_config_t.
+#pragma once
+
+#include "align/icp.hpp"
+#include "artseg/artseg.h"
+#include "cloud/frame_cloud.hpp"
+#include "refine/refine.hpp"
+#include "segment/candidates.hpp"
+#include "segment/clustering.hpp"
+#include "track/hand_track.hpp"
+
+namespace artseg::pipeline {
+
+struct EstimatorSettings {
+  artseg_config_t config{};  // the validated source of everything below
+  cloud::CloudSettings cloud;
+  track::HandTrackSettings hand;
+  align::IcpSchedule icp;
+  segment::CandidateSettings candidates_first;  // tau of the first pass
+  segment::CandidateSettings candidates;        // tau of the later passes
+  segment::ClusterSettings clusters;
+  refine::RefineSettings refine;
+  int refine_rounds = 2;
+  int max_frames = 15;
+  size_t max_points_per_frame = 12000;
+  size_t max_queries_per_frame = 256;
+  size_t max_frame_records = 4096;
+  float query_voxel_m = 0.05f;
+  double type_depth_check_below = 0.9;
+  int min_frames = 3;
+};
+
+// config must have passed artseg_config_validate.
+EstimatorSettings make_settings(const artseg_config_t& config);
+
+}  // namespace artseg::pipeline
