@@ -1,1 +1,1 @@
-target_sources(artseg_objects PRIVATE status.cpp config.cpp)
+target_sources(artseg_objects PRIVATE status.cpp config.cpp fit_track.cpp)

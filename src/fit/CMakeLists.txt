@@ -1,1 +1,8 @@
-# target_sources for the fit stage
+# The trajectory fit (ALGORITHM.md stage 2).
+target_sources(artseg_objects PRIVATE
+  line_fit.cpp
+  circle_fit.cpp
+  swept_angle.cpp
+  track_extent.cpp
+  type_decision.cpp
+  track_fit.cpp)
