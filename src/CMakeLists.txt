@@ -26,6 +26,7 @@ add_subdirectory(align)
 add_subdirectory(segment)
 add_subdirectory(refine)
 add_subdirectory(buffer)
+add_subdirectory(pipeline)
 
 add_library(artseg_static STATIC $<TARGET_OBJECTS:artseg_objects>)
 set_target_properties(artseg_static PROPERTIES OUTPUT_NAME artseg EXPORT_NAME artseg)

@@ -24,6 +24,7 @@ add_subdirectory(align)
 add_subdirectory(segment)
 add_subdirectory(refine)
 add_subdirectory(buffer)
+add_subdirectory(pipeline)
 
 if(ARTSEG_BUILD_PORT)
   add_subdirectory(port)

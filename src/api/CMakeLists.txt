@@ -1,1 +1,1 @@
-target_sources(artseg_objects PRIVATE status.cpp config.cpp fit_track.cpp)
+target_sources(artseg_objects PRIVATE status.cpp config.cpp estimator_api.cpp fit_track.cpp)

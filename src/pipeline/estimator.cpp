@@ -79,7 +79,7 @@ Estimator::Estimator(const EstimatorSettings& settings, const geometry::PinholeC
       arena_(arena),
       policy_(settings.max_frames) {
   layout(arena_);
-  if (!arena_.measuring() && !arena_.exhausted()) rays_.build(camera_, rays_storage_());
+  if (!arena_.measuring() && !arena_.exhausted()) rays_.build(camera_, ray_storage_);
 }
 
 size_t Estimator::pixel_count() const {
@@ -124,6 +124,7 @@ cloud::DepthView Estimator::view_of(const uint16_t* depth, size_t stride_px) con
 }
 
 artseg_status Estimator::set_background(const uint16_t* depth, size_t stride_px) {
+  if (stride_px < static_cast<size_t>(camera_.width)) return ARTSEG_ERR_INVALID_ARGUMENT;
   for (int v = 0; v < camera_.height; ++v) {
     std::memcpy(background_depth_.data() + static_cast<size_t>(v) * static_cast<size_t>(camera_.width),
                 depth + static_cast<size_t>(v) * stride_px, static_cast<size_t>(camera_.width) * sizeof(uint16_t));
@@ -167,7 +168,7 @@ void Estimator::unpack_person(const Slot& slot, Span<uint8_t> out) const {
 }
 
 void Estimator::build_cloud(const cloud::DepthView& depth, const cloud::MaskView& person,
-                            const Vec3f* roi_centre, cloud::FrameCloud& out) {
+                            const cloud::Vec3f* roi_centre, cloud::FrameCloud& out) {
   const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
   const double start = clock_.now();
   cloud::label_pixels(depth, background, person, settings_.cloud.labels, pixel_scratch_, labels_);
@@ -204,6 +205,8 @@ const Estimator::FrameRecord* Estimator::find_record(int64_t frame_index) const 
 artseg_status Estimator::push_frame(const uint16_t* depth, size_t stride_px, const float* keypoints_uvc,
                                     const uint8_t* person_mask, size_t mask_stride, double /*timestamp_s*/) {
   if (!background_set_) return ARTSEG_ERR_WRONG_CALL_ORDER;
+  const auto width = static_cast<size_t>(camera_.width);
+  if (stride_px < width || (person_mask != nullptr && mask_stride < width)) return ARTSEG_ERR_INVALID_ARGUMENT;
   const double start = clock_.now();
   const cloud::DepthView view = view_of(depth, stride_px);
   const cloud::MaskView person{person_mask, camera_.width, camera_.height, mask_stride};
@@ -218,7 +221,7 @@ artseg_status Estimator::push_frame(const uint16_t* depth, size_t stride_px, con
   record.hand_m = hand.centroid_m.cast<float>();
   add_record(record);
   if (hand.detected) {
-    const Vec3f hand_m = hand.centroid_m.cast<float>();
+    const cloud::Vec3f hand_m = hand.centroid_m.cast<float>();
     if (!background_cloud_built_) {
       // The part at state 0 lies around where the hand first grasps it.
       const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
@@ -239,11 +242,10 @@ artseg_status Estimator::push_frame(const uint16_t* depth, size_t stride_px, con
 
 size_t Estimator::segment_pass(const segment::CandidateSettings& candidates, const align::JointEstimate& joint,
                                Span<const cloud::FrameCloud* const> clouds, const Eigen::Vector3f& hand_ref_m) {
-  const double min_motion = 0.5 * settings_.config.min_motion_m;
   const size_t n = background_cloud_.count;
-  segment::find_candidates(clouds, joint, candidates,
-                           joint.joint.type == geometry::JointType::kPrismatic ? min_motion : min_motion / 0.5,
-                           part_flags_.first(n));
+  const double min_state = joint.joint.type == geometry::JointType::kPrismatic ? settings_.segment_min_state_m
+                                                                              : settings_.segment_min_state_rad;
+  segment::find_candidates(clouds, joint, candidates, min_state, part_flags_.first(n));
   return segment::select_attached_clusters(background_cloud_, hand_ref_m, settings_.clusters,
                                            segment::ClusterScratch{cluster_of_, cluster_queue_},
                                            part_flags_.first(n));
@@ -358,7 +360,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   if (report.pair_count == 0) return ARTSEG_ERR_NOT_CONVERGED;
 
   // Stage 5: segmentation, then stage 6: two refinement rounds.
-  const auto hand_in_reference = [&](const align::JointEstimate& e) {
+  const auto hand_in_reference = [&](const align::JointEstimate& e) -> Eigen::Vector3f {
     const geometry::RigidMotion back = e.motion_b_from_a(1, 0);
     return back.apply(frames[1].hand_m.cast<double>()).cast<float>();
   };
@@ -413,7 +415,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   result.residual_m = report.pair_count > 0
                           ? std::sqrt(2.0 * report.final_cost / static_cast<double>(report.pair_count))
                           : 0.0;
-  uncertainty(last_lm, j.type, last_lm.normal_matrix.rows(), result);
+  uncertainty(last_lm, j.type, static_cast<int>(last_lm.normal_matrix.rows()), result);
   result.frames_used = static_cast<uint32_t>(used_count);
   for (int f = 0; f < used_count; ++f) {
     result.frames_used_index[f] = slots_[static_cast<size_t>(used[static_cast<size_t>(f)])].frame_index;
@@ -480,7 +482,9 @@ artseg_status Estimator::frame_state(size_t frame_index, double& state) const {
 
 artseg_status Estimator::frame_mask(size_t frame_index, uint8_t* mask_out, size_t mask_stride) {
   if (!solution_.valid) return ARTSEG_ERR_WRONG_CALL_ORDER;
-  if (frame_index >= static_cast<size_t>(frames_pushed_)) return ARTSEG_ERR_INVALID_ARGUMENT;
+  if (frame_index >= static_cast<size_t>(frames_pushed_) || mask_stride < static_cast<size_t>(camera_.width)) {
+    return ARTSEG_ERR_INVALID_ARGUMENT;
+  }
   for (const Slot& slot : slots_) {
     if (slot.frame_index != static_cast<int64_t>(frame_index)) continue;
     double state = 0.0;
@@ -497,6 +501,10 @@ artseg_status Estimator::frame_mask(size_t frame_index, uint8_t* mask_out, size_
 artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px, const uint8_t* person_mask,
                                          size_t mask_stride, double state, uint8_t* mask_out, size_t out_stride) {
   if (!solution_.valid) return ARTSEG_ERR_WRONG_CALL_ORDER;
+  const auto width = static_cast<size_t>(camera_.width);
+  if (stride_px < width || out_stride < width || (person_mask != nullptr && mask_stride < width)) {
+    return ARTSEG_ERR_INVALID_ARGUMENT;
+  }
   const cloud::DepthView view = view_of(depth, stride_px);
   const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
   cloud::label_pixels(view, background, cloud::MaskView{person_mask, camera_.width, camera_.height, mask_stride},

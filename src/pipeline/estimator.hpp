@@ -84,7 +84,7 @@ class Estimator {
   void store_frame(Slot& slot, const uint16_t* depth, size_t stride_px, const uint8_t* person_mask,
                    size_t mask_stride);
   void unpack_person(const Slot& slot, Span<uint8_t> out) const;
-  void build_cloud(const cloud::DepthView& depth, const cloud::MaskView& person, const Vec3f* roi_centre,
+  void build_cloud(const cloud::DepthView& depth, const cloud::MaskView& person, const cloud::Vec3f* roi_centre,
                    cloud::FrameCloud& out);
   void add_record(const FrameRecord& record);
   const FrameRecord* find_record(int64_t frame_index) const;
@@ -99,6 +99,7 @@ class Estimator {
   Arena arena_;
   Clock clock_;
 
+  Span<cloud::Vec2f> ray_storage_;
   cloud::RayTable rays_;
   // Background.
   Span<uint16_t> background_depth_;

@@ -28,6 +28,10 @@ struct EstimatorSettings {
   float query_voxel_m = 0.05f;
   double type_depth_check_below = 0.9;
   int min_frames = 3;
+  // Frames that moved less than this from the reference do not vote in the
+  // segmentation (they cannot tell the part from the static scene).
+  double segment_min_state_m = 0.01;
+  double segment_min_state_rad = 0.035;  // 2 degrees
 };
 
 // config must have passed artseg_config_validate.

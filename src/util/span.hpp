@@ -3,6 +3,7 @@
 
 #include <cassert>
 #include <cstddef>
+#include <type_traits>
 
 namespace artseg {
 
@@ -11,6 +12,9 @@ class Span {
  public:
   Span() = default;
   Span(T* data, size_t size) : data_(data), size_(size) {}
+  // A Span<T> is a Span<const T> too.
+  template <typename U, typename = std::enable_if_t<std::is_same<const U, T>::value>>
+  Span(const Span<U>& other) : data_(other.data()), size_(other.size()) {}
 
   T* data() const { return data_; }
   size_t size() const { return size_; }

@@ -1,0 +1,1 @@
+target_sources(artseg_objects PRIVATE estimator.cpp settings.cpp)

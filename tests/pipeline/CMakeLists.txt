@@ -1,0 +1,1 @@
+artseg_add_test(test_pipeline test_estimator.cpp)
