@@ -1,0 +1,97 @@
+// The memory contract, proven with a counting allocator: an estimator created
+// in a caller buffer allocates nothing, however many frames are pushed, and
+// artseg_memory_required stays within its budget for a Kinect v2.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "artseg/artseg.h"
+#include "support/mini_scene.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_counting.load()) ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  if (g_counting.load()) ++g_allocations;
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+TEST_CASE("memory_required for the default Kinect v2 config is at most 24 MB") {
+  artseg_camera_t kinect{};
+  kinect.width = 512;
+  kinect.height = 424;
+  kinect.fx = kinect.fy = 365.5;
+  kinect.cx = 256.0;
+  kinect.cy = 212.0;
+  kinect.depth_unit_m = 0.001;
+  const size_t bytes = artseg_memory_required(nullptr, &kinect);
+  WARN("artseg_memory_required(default, Kinect v2) = " << bytes << " bytes");
+  CHECK(bytes > 0);
+  CHECK(bytes <= 24u * 1000u * 1000u);
+}
+
+TEST_CASE("a caller-buffer estimator allocates nothing over a long stream with estimates") {
+  const artseg::test::MiniScene scene = artseg::test::cabinet_door();
+  artseg_camera_t camera{};
+  camera.width = static_cast<uint32_t>(scene.camera.width);
+  camera.height = static_cast<uint32_t>(scene.camera.height);
+  camera.fx = scene.camera.fx;
+  camera.fy = scene.camera.fy;
+  camera.cx = scene.camera.cx;
+  camera.cy = scene.camera.cy;
+  camera.depth_unit_m = 0.001;
+  const size_t bytes = artseg_memory_required(nullptr, &camera);
+  std::vector<unsigned char> buffer(bytes);
+  // Pre-render the frames (the renderer allocates; the estimator must not).
+  const int distinct = 40;
+  std::vector<std::vector<uint16_t>> depths(distinct);
+  std::vector<std::vector<float>> keypoints(distinct);
+  std::vector<uint8_t> part;
+  std::vector<uint16_t> background;
+  scene.render(0.0, background, part);
+  for (int k = 0; k < distinct; ++k) {
+    const double state = 0.9 * k / (distinct - 1);
+    scene.render(state, depths[static_cast<size_t>(k)], part);
+    keypoints[static_cast<size_t>(k)] = scene.keypoints(state);
+  }
+  std::vector<uint8_t> mask(camera.width * camera.height);
+
+  g_allocations = 0;
+  g_counting = true;
+  artseg_estimator* e = nullptr;
+  REQUIRE(artseg_create(nullptr, &camera, buffer.data(), bytes, &e) == ARTSEG_OK);
+  REQUIRE(artseg_set_background(e, background.data(), camera.width) == ARTSEG_OK);
+  artseg_result_t result;
+  int estimates_ok = 0;
+  const int pushed = 2000;
+  for (int f = 0; f < pushed; ++f) {
+    // A person opening the door slowly: each rendered state is held for 50 frames.
+    const auto k = static_cast<size_t>(f * distinct / pushed);
+    REQUIRE(artseg_push_frame(e, depths[k].data(), camera.width, keypoints[k].data(), nullptr, 0, 0) == ARTSEG_OK);
+    if (f % 500 == 499) {
+      estimates_ok += artseg_estimate(e, &result) == ARTSEG_OK ? 1 : 0;
+      REQUIRE(artseg_frame_mask(e, static_cast<size_t>(f), mask.data(), camera.width) == ARTSEG_OK);
+    }
+  }
+  g_counting = false;
+  artseg_destroy(e);
+  CHECK(g_allocations.load() == 0);
+  CHECK(estimates_ok == 4);
+  CHECK(artseg_frame_count(nullptr) == 0);
+}
