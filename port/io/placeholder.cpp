@@ -1,1 +1,0 @@
-// Removed once the first real I/O source exists (a static library needs one source).
