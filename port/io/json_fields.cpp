@@ -75,15 +75,16 @@ double as_finite_number(const Json& value, const JsonPlace& place) {
 }
 
 int as_int(const Json& value, const JsonPlace& place) {
-  if (!value.is_number_integer()) {
-    place.fail("expected an integer, got " +
-               (value.is_number() ? std::string("a fractional number") : json_type_name(value)));
+  if (!value.is_number()) place.fail("expected an integer, got " + json_type_name(value));
+  // 512.0 is accepted (some writers emit every number as a float); 512.5 is not.
+  const double number = value.get<double>();
+  if (!std::isfinite(number) || std::floor(number) != number) {
+    place.fail("expected an integer, got " + value.dump());
   }
-  const auto number = value.get<long long>();
   if (number < std::numeric_limits<int>::min() || number > std::numeric_limits<int>::max()) {
     place.fail("integer out of range");
   }
-  return static_cast<int>(number);
+  return value.is_number_float() ? static_cast<int>(number) : static_cast<int>(value.get<long long>());
 }
 
 std::string as_string(const Json& value, const JsonPlace& place) {

@@ -112,7 +112,8 @@ Trajectory parse_trajectory_text(const std::string& text, const std::string& sou
   std::array<size_t, kAxes> columns = {0, 1, 2};
   bool first_data_line = true;
   int line_number = 0;
-  size_t start = 0;
+  constexpr const char* kUtf8Bom = "\xEF\xBB\xBF";
+  size_t start = text.compare(0, 3, kUtf8Bom) == 0 ? 3 : 0;
   while (start < text.size()) {
     const size_t newline = text.find('\n', start);
     std::string line = text.substr(start, newline == std::string::npos ? std::string::npos : newline - start);

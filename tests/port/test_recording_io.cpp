@@ -184,6 +184,13 @@ TEST_CASE("malformed recordings are refused naming the file and the problem") {
     CHECK_THAT(test::io_error_of([&] { io::read_manifest(d); }),
                Contains("recording.json") && Contains("camera.width: expected an integer, got string"));
     restore();
+    edit_file(manifest, "\"width\": 12", "\"width\": 12.5");
+    CHECK_THAT(test::io_error_of([&] { io::read_manifest(d); }),
+               Contains("camera.width: expected an integer, got 12.5"));
+    restore();
+    edit_file(manifest, "\"width\": 12", "\"width\": 12.0");  // an integral float is an integer
+    CHECK(io::read_manifest(d).camera.width == 12);
+    restore();
     edit_file(manifest, "\"fx\": 10.5", "\"fx\": [10.5]");
     CHECK_THAT(test::io_error_of([&] { io::read_manifest(d); }),
                Contains("camera.fx: expected a number, got array"));

@@ -31,6 +31,7 @@ TEST_CASE("trajectory: plain whitespace columns, comments and blank lines") {
 
 TEST_CASE("trajectory: comma separated, CRLF line ends, no final newline") {
   CHECK(parse("1,2,3\r\n4, 5, 6\r\n-0.5,0.25,1e-3") == kThree);
+  CHECK(parse("\xEF\xBB\xBFx,y,z\n1,2,3\n4,5,6\n-0.5,0.25,1e-3\n") == kThree);  // UTF-8 BOM
   CHECK(parse("1,2,3,\n4,5,6,\n-0.5,0.25,1e-3,\n") == kThree);  // trailing commas
 }
 
