@@ -39,9 +39,10 @@ if(ARTSEG_BUILD_PORT)
   add_subdirectory(fixtures)
 endif()
 
+# Before the tests: tests/install reads the install layout defined here.
+include(ArtsegInstall)
+
 if(ARTSEG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-
-include(ArtsegInstall)

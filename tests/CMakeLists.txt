@@ -23,3 +23,6 @@ if(ARTSEG_BUILD_PORT)
   add_subdirectory(port)
   add_subdirectory(fixtures)
 endif()
+
+# Installs this tree and builds consumer projects against it (label "install").
+add_subdirectory(install)

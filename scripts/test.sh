@@ -1,0 +1,144 @@
+#!/usr/bin/env bash
+# Everything CI checks, in one command (CI's .ci/run calls exactly this):
+#   set-up (missing Debian packages), then for each build tree: configure with its
+#   preset (CMakePresets.json), build once, run its tests with ctest:
+#     dev       x86-64, RelWithDebInfo, warnings as errors (install test excluded)
+#     sanitize  AddressSanitizer + UndefinedBehaviorSanitizer, everything incl. tests
+#     aarch64   cross build of the core + tests, tests under qemu-aarch64
+#     armhf     cross build of the core + tests, tests under qemu-arm
+#     install   `cmake --install` of the dev tree + consumer projects (ctest -L install)
+#   then a summary: tests passed/total per step and the time of each step.
+#   Exit status 0 only when every step passed.
+#
+#   ./scripts/test.sh                 all steps
+#   ./scripts/test.sh dev aarch64     only these steps (in the order given)
+# Build trees are build/<preset> and are reused (incremental) when they exist.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+
+ALL_STEPS=(dev sanitize aarch64 armhf install)
+if [[ $# -gt 0 ]]; then
+  STEPS=("$@")
+else
+  STEPS=("${ALL_STEPS[@]}")
+fi
+for step in "${STEPS[@]}"; do
+  case " ${ALL_STEPS[*]} " in
+    *" $step "*) ;;
+    *) echo "test.sh: unknown step '$step' (steps: ${ALL_STEPS[*]})" >&2; exit 2 ;;
+  esac
+done
+
+JOBS="$(nproc)"
+LOG_DIR="$ROOT/build/logs"
+mkdir -p "$LOG_DIR"
+
+# Sanitizer run-time options: stop at the first error, report leaks.
+SANITIZER_ENV=(
+  "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1"
+  "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
+)
+
+declare -A RESULT=() COUNTS=() BUILD_S=() TEST_S=()
+overall=0
+t_start=$(date +%s)
+
+banner() { printf '\n=== %s ===\n' "$*"; }
+
+# ctest_counts LOG: "passed/total" from ctest's closing line
+# ("100% tests passed, 0 tests failed out of 7"), or "?" when there is none.
+ctest_counts() {
+  local line failed total
+  line="$(grep -E '[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$1" | tail -n 1 || true)"
+  if [[ -z "$line" ]]; then echo "?"; return; fi
+  failed="$(sed -E 's/.* ([0-9]+) tests? failed out of ([0-9]+).*/\1/' <<<"$line")"
+  total="$(sed -E 's/.* ([0-9]+) tests? failed out of ([0-9]+).*/\2/' <<<"$line")"
+  echo "$((total - failed))/$total"
+}
+
+# run_tree PRESET [CTEST_ARGS...]: configure + build + ctest of build/PRESET.
+run_tree() {
+  local preset="$1"; shift
+  local log="$LOG_DIR/$preset.log" t0 t1 t2 rc=0
+  banner "$preset: configure + build"
+  t0=$(date +%s)
+  if ! { cmake --preset "$preset" && cmake --build --preset "$preset" -j "$JOBS"; } 2>&1 | tee "$log.build"; then
+    BUILD_S[$preset]=$(( $(date +%s) - t0 ))
+    RESULT[$preset]="BUILD FAILED"; COUNTS[$preset]="-"; TEST_S[$preset]=0
+    overall=1
+    return 0
+  fi
+  t1=$(date +%s)
+  BUILD_S[$preset]=$((t1 - t0))
+  banner "$preset: ctest"
+  local env_prefix=()
+  [[ "$preset" == sanitize ]] && env_prefix=(env "${SANITIZER_ENV[@]}")
+  "${env_prefix[@]}" ctest --preset "$preset" --parallel "$JOBS" "$@" 2>&1 | tee "$log" || rc=$?
+  t2=$(date +%s)
+  TEST_S[$preset]=$((t2 - t1))
+  COUNTS[$preset]="$(ctest_counts "$log")"
+  if [[ $rc -eq 0 ]]; then RESULT[$preset]="ok"; else RESULT[$preset]="TESTS FAILED"; overall=1; fi
+}
+
+# The install step reuses the dev tree (built by the dev step, or built here).
+run_install() {
+  local log="$LOG_DIR/install.log" t0 t1 rc=0
+  t0=$(date +%s)
+  if [[ "${RESULT[dev]:-}" != ok && "${RESULT[dev]:-}" != "TESTS FAILED" ]]; then
+    if [[ -n "${RESULT[dev]:-}" ]]; then
+      RESULT[install]="SKIPPED (dev build failed)"; COUNTS[install]="-"
+      BUILD_S[install]=0; TEST_S[install]=0; overall=1
+      return 0
+    fi
+    banner "install: configure + build the dev tree"
+    if ! { cmake --preset dev && cmake --build --preset dev -j "$JOBS"; } 2>&1 | tee "$log.build"; then
+      RESULT[install]="BUILD FAILED"; COUNTS[install]="-"
+      BUILD_S[install]=$(( $(date +%s) - t0 )); TEST_S[install]=0; overall=1
+      return 0
+    fi
+  fi
+  t1=$(date +%s)
+  BUILD_S[install]=$((t1 - t0))
+  banner "install: ctest -L install (dev tree)"
+  ctest --preset dev -L '^install$' 2>&1 | tee "$log" || rc=$?
+  TEST_S[install]=$(( $(date +%s) - t1 ))
+  COUNTS[install]="$(ctest_counts "$log")"
+  if [[ $rc -eq 0 ]]; then RESULT[install]="ok"; else RESULT[install]="TESTS FAILED"; overall=1; fi
+}
+
+banner "set-up"
+t0=$(date +%s)
+"$ROOT/scripts/setup-debian.sh"
+SETUP_S=$(( $(date +%s) - t0 ))
+
+for step in "${STEPS[@]}"; do
+  case "$step" in
+    dev) run_tree dev -LE '^install$' ;;
+    install) run_install ;;
+    *) run_tree "$step" ;;
+  esac
+done
+
+total_s=$(( $(date +%s) - t_start ))
+passed_sum=0; total_sum=0
+banner "summary"
+printf '%-10s %-28s %-8s %10s %8s\n' step result tests build_s test_s
+printf '%-10s %-28s %-8s %10s %8s\n' set-up ok - "$SETUP_S" -
+for step in "${STEPS[@]}"; do
+  printf '%-10s %-28s %-8s %10s %8s\n' "$step" "${RESULT[$step]}" "${COUNTS[$step]}" \
+    "${BUILD_S[$step]}" "${TEST_S[$step]}"
+  c="${COUNTS[$step]}"
+  if [[ "$c" =~ ^([0-9]+)/([0-9]+)$ ]]; then
+    passed_sum=$((passed_sum + BASH_REMATCH[1])); total_sum=$((total_sum + BASH_REMATCH[2]))
+  fi
+done
+echo "elapsed: ${total_s} s (logs in build/logs/)"
+echo "total: ${passed_sum} passed, $((total_sum - passed_sum)) failed"
+if [[ $overall -ne 0 ]]; then
+  echo "test.sh: FAILED"
+else
+  echo "test.sh: all steps passed"
+fi
+exit "$overall"

@@ -1,0 +1,57 @@
+# A project that uses an installed artseg, as a downstream user would:
+#   cmake -S . -B b -DCMAKE_PREFIX_PATH=<artseg's install prefix>
+# Run by tests/install/install_test.cmake.
+cmake_minimum_required(VERSION 3.25)
+project(artseg_consumer LANGUAGES C CXX)
+
+set(ARTSEG_EXPECTED_VERSION "" CACHE STRING "The version that must be found (empty: any 0.1)")
+option(ARTSEG_EXPECT_SHARED "The install holds the shared library too" ON)
+
+# An incompatible version request must be refused (SameMinorVersion in 0.x).
+find_package(artseg 99.0 QUIET CONFIG)
+if(artseg_FOUND)
+  message(FATAL_ERROR "find_package(artseg 99.0) accepted version ${artseg_VERSION}")
+endif()
+unset(artseg_DIR CACHE)
+
+find_package(artseg 0.1 REQUIRED CONFIG)
+if(ARTSEG_EXPECTED_VERSION AND NOT artseg_VERSION VERSION_EQUAL ARTSEG_EXPECTED_VERSION)
+  message(FATAL_ERROR "found artseg ${artseg_VERSION}, expected ${ARTSEG_EXPECTED_VERSION}")
+endif()
+message(STATUS "artseg ${artseg_VERSION} from ${artseg_DIR}")
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+set(_variants static)
+if(ARTSEG_EXPECT_SHARED)
+  if(NOT TARGET artseg::artseg_shared)
+    message(FATAL_ERROR "artseg::artseg_shared is missing from the installed package")
+  endif()
+  list(APPEND _variants shared)
+endif()
+
+foreach(_variant IN LISTS _variants)
+  if(_variant STREQUAL static)
+    set(_target artseg::artseg)
+    set(_want_type STATIC_LIBRARY)
+  else()
+    set(_target artseg::artseg_shared)
+    set(_want_type SHARED_LIBRARY)
+  endif()
+  get_target_property(_type ${_target} TYPE)
+  if(NOT _type STREQUAL _want_type)
+    message(FATAL_ERROR "${_target} is a ${_type}, expected a ${_want_type}")
+  endif()
+  add_executable(consumer_c_${_variant} consumer.c)
+  target_link_libraries(consumer_c_${_variant} PRIVATE ${_target})
+  add_executable(consumer_cxx_${_variant} consumer.cpp)
+  target_link_libraries(consumer_cxx_${_variant} PRIVATE ${_target})
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(consumer_c_${_variant} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+    target_compile_options(consumer_cxx_${_variant} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  endif()
+endforeach()
