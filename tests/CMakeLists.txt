@@ -31,3 +31,6 @@ if(ARTSEG_BUILD_PORT)
   add_subdirectory(fixtures)
   add_subdirectory(eval)
 endif()
+
+# Installs this tree and builds consumer projects against it (label "install").
+add_subdirectory(install)
