@@ -1,0 +1,148 @@
+#include "app/run_estimate.hpp"
+
+#include <memory>
+
+#include "app/posix_clock.hpp"
+#include "io/io_error.hpp"
+#include "io/openpose_keypoints.hpp"
+#include "io/recording_reader.hpp"
+
+namespace artseg::app {
+namespace {
+
+struct EstimatorDeleter {
+  void operator()(artseg_estimator* e) const { artseg_destroy(e); }
+};
+using EstimatorPtr = std::unique_ptr<artseg_estimator, EstimatorDeleter>;
+
+artseg_camera_t to_camera(const io::RecordingManifest& m) {
+  artseg_camera_t c{};
+  c.width = static_cast<uint32_t>(m.camera.width);
+  c.height = static_cast<uint32_t>(m.camera.height);
+  c.fx = m.camera.fx;
+  c.fy = m.camera.fy;
+  c.cx = m.camera.cx;
+  c.cy = m.camera.cy;
+  if (m.camera.distortion) {
+    for (size_t k = 0; k < 5; ++k) c.distortion[k] = (*m.camera.distortion)[k];
+  }
+  c.depth_unit_m = m.depth_unit_m;
+  return c;
+}
+
+io::EstimateResult failure(artseg_status status, const std::string& detail) {
+  io::EstimateResult r;
+  r.status = artseg_status_name(status);
+  r.message = std::string(artseg_status_string(status)) + (detail.empty() ? "" : ": " + detail);
+  return r;
+}
+
+void report(const EstimateOptions& options, const char* stage, size_t done, size_t total) {
+  if (options.progress) options.progress(stage, done, total);
+}
+
+}  // namespace
+
+EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options) {
+  EstimateRun run;
+  const double start_s = monotonic_seconds(nullptr);
+  const io::RecordingManifest manifest = io::read_manifest(dir);
+  const artseg_camera_t camera = to_camera(manifest);
+  artseg_estimator* raw = nullptr;
+  const artseg_status created = artseg_create(&options.config, &camera, nullptr, 0, &raw);
+  if (created != ARTSEG_OK) {
+    run.result = failure(created, "creating the estimator for this camera and config");
+    return run;
+  }
+  EstimatorPtr estimator(raw);
+  artseg_set_clock(estimator.get(), &monotonic_seconds, nullptr);
+
+  report(options, "reading background", 0, 1);
+  const io::DepthImage background = io::read_background_depth(dir, manifest);
+  artseg_status status =
+      artseg_set_background(estimator.get(), background.counts.data(), static_cast<size_t>(background.width));
+  if (status != ARTSEG_OK) {
+    run.result = failure(status, "background_depth.png");
+    return run;
+  }
+  const size_t frame_count = manifest.frame_indices.size();
+  for (size_t k = 0; k < frame_count; ++k) {
+    report(options, "pushing frames", k, frame_count);
+    const io::Frame frame = io::read_frame(dir, manifest, manifest.frame_indices[k]);
+    const io::HandKeypoints* hand = io::choose_hand(frame, manifest.hand);
+    const bool with_mask = options.use_person_masks && frame.person_mask.has_value();
+    status = artseg_push_frame(estimator.get(), frame.depth.counts.data(), static_cast<size_t>(frame.depth.width),
+                               hand != nullptr ? hand->uvc.data() : nullptr,
+                               with_mask ? frame.person_mask->values.data() : nullptr,
+                               with_mask ? static_cast<size_t>(frame.person_mask->width) : 0,
+                               static_cast<double>(k));
+    if (status != ARTSEG_OK) {
+      run.result = failure(status, "frame " + std::to_string(manifest.frame_indices[k]));
+      return run;
+    }
+  }
+  report(options, "estimating", 0, 1);
+  status = artseg_estimate(estimator.get(), &run.c_result);
+  if (status != ARTSEG_OK) {
+    run.result = failure(status, "");
+    run.wall_ms = 1e3 * (monotonic_seconds(nullptr) - start_s);
+    return run;
+  }
+  io::EstimateResult& r = run.result;
+  const artseg_result_t& c = run.c_result;
+  r.status = "ok";
+  r.type = artseg_joint_type_name(c.type);
+  for (size_t a = 0; a < 3; ++a) {
+    r.axis_direction[a] = c.axis_direction[a];
+    r.axis_point[a] = c.axis_point[a];
+  }
+  r.range = {c.range[0], c.range[1]};
+  for (uint32_t f = 0; f < c.frames_used; ++f) {
+    r.frames_used.push_back(manifest.frame_indices[static_cast<size_t>(c.frames_used_index[f])]);
+  }
+  r.uncertainty.direction_deg = c.direction_uncertainty_deg;
+  r.uncertainty.point_m = c.point_uncertainty_m;
+  r.frame_indices = manifest.frame_indices;
+  for (size_t k = 0; k < frame_count; ++k) {
+    double state = 0.0;
+    artseg_frame_state(estimator.get(), k, &state);
+    r.states.push_back(state);
+  }
+  if (options.compute_masks) {
+    const auto w = static_cast<size_t>(camera.width);
+    for (size_t k = 0; k < frame_count; ++k) {
+      report(options, "masks", k, frame_count);
+      io::MaskImage mask;
+      mask.width = static_cast<int>(camera.width);
+      mask.height = static_cast<int>(camera.height);
+      mask.values.assign(w * camera.height, 0);
+      status = artseg_frame_mask(estimator.get(), k, mask.values.data(), w);
+      if (status == ARTSEG_ERR_FRAME_NOT_BUFFERED) {
+        // Hand the frame in again: memory stays bounded however long the recording.
+        const io::Frame frame = io::read_frame(dir, manifest, manifest.frame_indices[k]);
+        const bool with_mask = options.use_person_masks && frame.person_mask.has_value();
+        status = artseg_mask_from_depth(estimator.get(), frame.depth.counts.data(), w,
+                                        with_mask ? frame.person_mask->values.data() : nullptr, w,
+                                        r.states[k], mask.values.data(), w);
+      }
+      if (status != ARTSEG_OK) {
+        run.result = failure(status, "mask of frame " + std::to_string(manifest.frame_indices[k]));
+        return run;
+      }
+      r.masks.push_back(std::move(mask));
+    }
+  }
+  run.wall_ms = 1e3 * (monotonic_seconds(nullptr) - start_s);
+  r.timing_ms["total"] = run.wall_ms;
+  r.timing_ms["push"] = c.timing.push_total_ms;
+  r.timing_ms["push_labels"] = c.timing.push_labels_ms;
+  r.timing_ms["push_cloud"] = c.timing.push_cloud_ms;
+  r.timing_ms["estimate"] = c.timing.estimate_total_ms;
+  r.timing_ms["initial_fit"] = c.timing.initial_fit_ms;
+  r.timing_ms["alignment"] = c.timing.alignment_ms;
+  r.timing_ms["segmentation"] = c.timing.segmentation_ms;
+  r.timing_ms["refinement"] = c.timing.refinement_ms;
+  return run;
+}
+
+}  // namespace artseg::app

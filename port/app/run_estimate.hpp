@@ -1,0 +1,34 @@
+// A recording on disk -> the estimator (C API) -> an artseg-result/1 in memory.
+// Frames are read one at a time, so memory stays bounded however long the
+// recording is; frames the estimator no longer buffers are read again for
+// their masks.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "artseg/artseg.h"
+#include "io/result.hpp"
+
+namespace artseg::app {
+
+struct EstimateOptions {
+  artseg_config_t config{};        // artseg_config_default() unless changed
+  bool use_person_masks = true;    // false: ignore the recording's person masks
+  bool compute_masks = true;       // false: states only (no masks in the result)
+  // Progress: called with a stage name and (done, total) counts.
+  std::function<void(const char* stage, size_t done, size_t total)> progress;
+  EstimateOptions() { artseg_config_default(&config); }
+};
+
+struct EstimateRun {
+  io::EstimateResult result;  // status "ok" or the failure's stable name + message
+  artseg_result_t c_result{};  // the C API's result (valid when ok)
+  double wall_ms = 0.0;        // reading + estimating + masks
+};
+
+// IoError for unreadable or malformed recordings (before anything is
+// estimated); estimator failures come back as a result with a status.
+EstimateRun run_estimate(const std::string& recording_dir, const EstimateOptions& options);
+
+}  // namespace artseg::app
