@@ -187,9 +187,15 @@ typedef struct artseg_config_t {
   uint32_t refine_iterations;
   uint32_t refine_max_points;
   double hand_loss_scale_m;
-  /* Below this type confidence the depth alignment decides the type by
-   * fitting both. Default 0.9. Range [0.5, 1]. */
-  double type_depth_check_below;
+  /* Up to this type confidence of the hand-track fit, the depth alignment
+   * checks the type by fitting both (revolute wins only with a radius within
+   * the revolute limits and a mean cost below type_revolute_cost_ratio times
+   * the prismatic one). Default 1.0: always. Range [0.5, 1]. */
+  double type_depth_check_max_confidence;
+  double type_revolute_cost_ratio;
+  /* A hand farther than this from the median of the last accepted hands is
+   * taken as a detector jump and ignored in that frame, m. Default 0.3. */
+  double hand_jump_gate_m;
   /* Frames (with a detected hand) an estimate needs at least. Default 3. */
   uint32_t min_frames;
 } artseg_config_t;

@@ -110,7 +110,9 @@ extern "C" void artseg_config_default(artseg_config_t* config) {
   config->refine_iterations = 10;
   config->refine_max_points = 1500;
   config->hand_loss_scale_m = 0.05;
-  config->type_depth_check_below = 0.9;
+  config->type_depth_check_max_confidence = 1.0;
+  config->type_revolute_cost_ratio = 0.9;
+  config->hand_jump_gate_m = 0.3;
   config->min_frames = 3;
 }
 
@@ -173,7 +175,9 @@ extern "C" artseg_status artseg_config_validate(const artseg_config_t* config, c
   check.count("refine_iterations", config->refine_iterations, 1, 1000);
   check.count("refine_max_points", config->refine_max_points, 10, 1000000);
   check.positive("hand_loss_scale_m", config->hand_loss_scale_m, 10.0);
-  check.in_range("type_depth_check_below", config->type_depth_check_below, 0.5, 1.0);
+  check.in_range("type_depth_check_max_confidence", config->type_depth_check_max_confidence, 0.5, 1.0);
+  check.in_range("type_revolute_cost_ratio", config->type_revolute_cost_ratio, 0.01, 10.0);
+  check.positive("hand_jump_gate_m", config->hand_jump_gate_m, 100.0);
   check.count("min_frames", config->min_frames, 2, 15);
   return check.failed() ? ARTSEG_ERR_INVALID_CONFIG : ARTSEG_OK;
 }

@@ -1,5 +1,6 @@
 #include "cloud/frame_cloud.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -8,49 +9,51 @@
 namespace artseg::cloud {
 namespace {
 
-// One voxelisation pass; false when the voxels outnumber the capacity.
+// Adds the pixels of one label to the table at one voxel edge; false when the
+// cells would outnumber `limit` (then the table holds a partial pass).
 bool voxelise(const DepthView& depth, Span<const PixelLabel> labels, const RayTable& rays,
-              const Vec3f* roi_centre_m, float voxel_m, const CloudSettings& settings,
-              size_t capacity, VoxelScratch& scratch, size_t& cell_count) {
-  for (VoxelScratch::Cell& cell : scratch.cells) cell.key = kEmptyKey;
-  cell_count = 0;
+              const Vec3f* roi_centre_m, PixelLabel only, float voxel_m, const CloudSettings& settings,
+              size_t limit, VoxelScratch& scratch, size_t& cell_count) {
   const size_t mask = scratch.cells.size() - 1;
   const float inverse_voxel = 1.0f / voxel_m;
   const float roi2 = settings.roi_radius_m * settings.roi_radius_m;
+  const uint64_t tag = only == PixelLabel::kDynamic ? 1u : 0u;
   for (int v = 0; v < depth.height; ++v) {
     for (int u = 0; u < depth.width; ++u) {
       const size_t pixel = static_cast<size_t>(v) * static_cast<size_t>(depth.width) + static_cast<size_t>(u);
-      const PixelLabel label = labels[pixel];
-      if (label != PixelLabel::kStatic && label != PixelLabel::kDynamic) continue;
+      if (labels[pixel] != only) continue;
       const float z = depth_or_zero_m(depth.at(u, v), depth.unit_m, settings.labels);
       if (z <= 0.0f) continue;
       const Vec3f p = rays.point(pixel, z);
       if (roi_centre_m != nullptr && (p - *roi_centre_m).squaredNorm() > roi2) continue;
-      const int64_t key = voxel_key(p, inverse_voxel);
+      const int64_t key = voxel_key(p, inverse_voxel, tag);
       size_t slot = static_cast<size_t>(hash_key(key)) & mask;
       while (scratch.cells[slot].key != kEmptyKey && scratch.cells[slot].key != key) {
         slot = (slot + 1) & mask;
       }
       VoxelScratch::Cell& cell = scratch.cells[slot];
       if (cell.key == kEmptyKey) {
-        if (cell_count == capacity) return false;
-        cell = VoxelScratch::Cell{key, {0, 0, 0}, {0, 0, 0}, 0, 0, static_cast<uint32_t>(pixel)};
+        if (cell_count == limit) return false;
+        cell = VoxelScratch::Cell{key, {0, 0, 0}, {0, 0, 0}, 0, static_cast<uint32_t>(pixel)};
         scratch.insertion_order[cell_count++] = static_cast<uint32_t>(slot);
       }
       cell.sum[0] += p.x();
       cell.sum[1] += p.y();
       cell.sum[2] += p.z();
-      Vec3f n;
+      Vec3f n = Vec3f::Zero();
       if (normal_at(depth, rays, settings.labels, u, v, z, settings.normals, n)) {
         cell.normal_sum[0] += n.x();
         cell.normal_sum[1] += n.y();
         cell.normal_sum[2] += n.z();
       }
       ++cell.count;
-      if (label == PixelLabel::kDynamic) ++cell.dynamic_count;
     }
   }
   return true;
+}
+
+void clear(VoxelScratch& scratch) {
+  for (VoxelScratch::Cell& cell : scratch.cells) cell.key = kEmptyKey;
 }
 
 }  // namespace
@@ -66,23 +69,44 @@ void FrameCloud::reserve(Arena& arena, size_t capacity) {
 }
 
 void VoxelScratch::reserve(Arena& arena, size_t cloud_capacity) {
-  cells = arena.allocate<Cell>(next_power_of_two(2 * cloud_capacity + 1));
+  cells = arena.allocate<Cell>(next_power_of_two(cloud_capacity + cloud_capacity / 3 + 1));
   insertion_order = arena.allocate<uint32_t>(cloud_capacity);
 }
 
 void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
                        const RayTable& rays, const Vec3f* roi_centre_m,
                        const CloudSettings& settings, VoxelScratch& scratch, FrameCloud& out) {
-  const size_t capacity = out.capacity();
-  float voxel_m = settings.voxel_m;
+  const size_t capacity = std::min(out.capacity(), scratch.insertion_order.size());
+  // The dynamic points first, at the fine edge: they carry the motion. They may
+  // take at most half the capacity before their edge grows too.
+  float dynamic_voxel_m = settings.voxel_m;
+  float static_voxel_m = settings.voxel_m;
   size_t cell_count = 0;
-  bool fits = voxelise(depth, labels, rays, roi_centre_m, voxel_m, settings, capacity, scratch,
-                       cell_count);
-  for (int step = 0; !fits && step < settings.max_coarsening; ++step) {
-    voxel_m *= settings.coarsening_factor;
-    fits = voxelise(depth, labels, rays, roi_centre_m, voxel_m, settings, capacity, scratch,
-                    cell_count);
+  bool fits = false;
+  for (int step = 0; step <= settings.max_coarsening && !fits; ++step) {
+    clear(scratch);
+    cell_count = 0;
+    fits = voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kDynamic, dynamic_voxel_m, settings,
+                    capacity / 2, scratch, cell_count);
+    if (!fits && step < settings.max_coarsening) dynamic_voxel_m *= settings.coarsening_factor;
   }
+  // The static points into what is left, coarsened as needed.
+  bool static_fits = false;
+  for (int step = 0; step <= settings.max_coarsening && !static_fits; ++step) {
+    if (step > 0) {
+      // Start over with the dynamic cells only (the same pass, deterministic).
+      clear(scratch);
+      cell_count = 0;
+      voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kDynamic, dynamic_voxel_m, settings, capacity / 2,
+               scratch, cell_count);
+    }
+    static_fits = voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kStatic, static_voxel_m, settings,
+                           capacity, scratch, cell_count);
+    if (!static_fits && step < settings.max_coarsening) static_voxel_m *= settings.coarsening_factor;
+  }
+  fits = fits && static_fits;
+  const float voxel_m = static_voxel_m;
+  out.dynamic_voxel_m = dynamic_voxel_m;
   out.truncated = !fits;
   out.voxel_m = voxel_m;
   out.count = cell_count;
@@ -95,7 +119,7 @@ void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
     const float length = normal_sum.norm();
     out.normals[k] = length > 1e-6f ? Vec3f(normal_sum / length) : Vec3f::Zero();
     out.pixels[k] = cell.pixel;
-    const bool dynamic = 2 * cell.dynamic_count > cell.count;
+    const bool dynamic = (cell.key >> 60) & 1;  // the tag of voxelise()
     out.labels[k] = dynamic ? PixelLabel::kDynamic : PixelLabel::kStatic;
     if (dynamic) ++out.dynamic_count;
   }

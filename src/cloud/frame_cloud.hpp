@@ -17,10 +17,12 @@ namespace artseg::cloud {
 struct CloudSettings {
   float voxel_m = 0.015f;      // voxel edge of the stored cloud
   float roi_radius_m = 1.2f;   // keep points this close to the hand (a door's far edge)
-  // When the voxels outnumber the capacity, the edge grows by this factor and
-  // the frame is voxelised again, at most max_coarsening times; if it still
-  // does not fit, the cloud keeps the voxels first met in scan order (top rows
-  // first) and FrameCloud::truncated is set.
+  // Dynamic and static points are voxelised apart (no voxel mixes them), the
+  // dynamic ones first. When they outnumber half the capacity their edge grows
+  // by this factor, at most max_coarsening times; the static points then fill
+  // the rest, their edge growing the same way. If they still do not fit, the
+  // cloud keeps the voxels first met in scan order (top rows first) and
+  // FrameCloud::truncated is set.
   float coarsening_factor = 1.5f;
   int max_coarsening = 4;
   NormalSettings normals;
@@ -35,7 +37,8 @@ struct FrameCloud {
   Span<PixelLabel> labels;   // kStatic or kDynamic (the voxel's majority)
   size_t count = 0;
   size_t dynamic_count = 0;
-  float voxel_m = 0.0f;      // the edge actually used
+  float voxel_m = 0.0f;          // the edge used for the static points
+  float dynamic_voxel_m = 0.0f;  // ... and for the dynamic points
   bool truncated = false;    // capacity reached even after coarsening
   Span<uint32_t> tree_order;
   Span<KdNode> tree_nodes;
@@ -46,15 +49,14 @@ struct FrameCloud {
   void reserve(Arena& arena, size_t capacity);
 };
 
-// Scratch of the voxeliser: an open-addressing table of at least twice the
-// cloud capacity (a power of two).
+// Scratch of the voxeliser: an open-addressing table (a power of two, at most
+// 3/4 full at the cloud capacity).
 struct VoxelScratch {
   struct Cell {
     int64_t key;
     float sum[3];
     float normal_sum[3];
     uint32_t count;
-    uint32_t dynamic_count;
     uint32_t pixel;
   };
   Span<Cell> cells;

@@ -33,6 +33,28 @@ void dilate_mask(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<u
   }
 }
 
+namespace {
+
+// True when some background pixel within the search window has a depth within
+// threshold of z (the centre first: the common case costs one comparison).
+bool matches_background(const DepthView& background, int u, int v, float z, double threshold,
+                        const LabelSettings& settings) {
+  const auto near = [&](int x, int y) {
+    const float z_bg = depth_or_zero_m(background.at(x, y), background.unit_m, settings);
+    return z_bg > 0.0f && std::abs(static_cast<double>(z - z_bg)) <= threshold;
+  };
+  if (near(u, v)) return true;
+  const int r = settings.static_search_px;
+  for (int y = std::max(0, v - r); y <= std::min(background.height - 1, v + r); ++y) {
+    for (int x = std::max(0, u - r); x <= std::min(background.width - 1, u + r); ++x) {
+      if (near(x, y)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 void label_pixels(const DepthView& frame, const DepthView& background, const MaskView& person,
                   const LabelSettings& settings, Span<uint8_t> scratch,
                   Span<PixelLabel> labels_out) {
@@ -55,12 +77,10 @@ void label_pixels(const DepthView& frame, const DepthView& background, const Mas
         if (have_person && scratch[k] != 0) {
           label = PixelLabel::kPerson;
         } else {
-          const float z_bg = depth_or_zero_m(background.at(u, v), background.unit_m, settings);
           const double threshold =
               static_threshold_m(z, settings.static_min_threshold_m, settings.static_sigma_factor);
-          label = (z_bg > 0.0f && std::abs(static_cast<double>(z - z_bg)) <= threshold)
-                      ? PixelLabel::kStatic
-                      : PixelLabel::kDynamic;
+          label = matches_background(background, u, v, z, threshold, settings) ? PixelLabel::kStatic
+                                                                               : PixelLabel::kDynamic;
         }
       }
       labels_out[k] = label;

@@ -1,6 +1,7 @@
 // Per-pixel labels of a frame against the background (ALGORITHM.md stage 0):
 // invalid (no depth or out of range), person (the mask, grown), static
-// (|D_i - D_bg| within the depth-dependent threshold) or dynamic.
+// (|D_i - D_bg| within the depth-dependent threshold for some background
+// pixel within static_search_px) or dynamic.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +19,10 @@ struct LabelSettings {
   double static_min_threshold_m = 0.02;  // the authors' fixed threshold
   double static_sigma_factor = 3.0;    // ... grown to 3 sigma_z(z) at depth
   int person_grow_px = 4;              // the authors grow the person mask by ~4 px
+  // A pixel is static when the background within this many pixels matches
+  // it: at depth edges a time-of-flight camera's lateral jitter (~1.6 px) and
+  // mixed pixels would otherwise make the static scene look like motion.
+  int static_search_px = 2;
 };
 
 // The valid depth of a count, or 0 when it is no measurement or out of range.

@@ -19,7 +19,8 @@ bool neighbour(const DepthView& depth, const RayTable& rays, const LabelSettings
 bool axis_difference(const DepthView& depth, const RayTable& rays, const LabelSettings& range,
                      int u, int v, int du, int dv, float z_m, float max_change_m,
                      const Vec3f& centre, Vec3f& out) {
-  Vec3f plus, minus;
+  Vec3f plus = Vec3f::Zero();
+  Vec3f minus = Vec3f::Zero();
   const bool has_plus = neighbour(depth, rays, range, u + du, v + dv, z_m, max_change_m, plus);
   const bool has_minus = neighbour(depth, rays, range, u - du, v - dv, z_m, max_change_m, minus);
   if (has_plus && has_minus) {
@@ -42,7 +43,8 @@ bool normal_at(const DepthView& depth, const RayTable& rays, const LabelSettings
   const Vec3f centre =
       rays.point(static_cast<size_t>(v) * static_cast<size_t>(depth.width) + static_cast<size_t>(u), z_m);
   for (int half = settings.half_window_px; half >= 1; half = half / 2) {
-    Vec3f du_vec, dv_vec;
+    Vec3f du_vec = Vec3f::Zero();
+    Vec3f dv_vec = Vec3f::Zero();
     if (axis_difference(depth, rays, range, u, v, half, 0, z_m, max_change_m, centre, du_vec) &&
         axis_difference(depth, rays, range, u, v, 0, half, z_m, max_change_m, centre, dv_vec)) {
       Vec3f n = du_vec.cross(dv_vec);

@@ -18,13 +18,14 @@ inline size_t next_power_of_two(size_t n) {
   return p;
 }
 
-// 21 bits per axis with an offset: +-10 km at 1 cm, far beyond any depth camera.
-inline int64_t voxel_key(const Eigen::Vector3f& p, float inverse_voxel) {
+// 20 bits per axis with an offset (+-5 km at 1 cm, far beyond any depth
+// camera) and a tag in bit 60 (so two point classes never share a voxel).
+inline int64_t voxel_key(const Eigen::Vector3f& p, float inverse_voxel, uint64_t tag = 0) {
   const auto cell = [inverse_voxel](float x) {
-    const auto i = static_cast<int64_t>(std::floor(x * inverse_voxel)) + (int64_t{1} << 20);
-    return i & ((int64_t{1} << 21) - 1);
+    const auto i = static_cast<int64_t>(std::floor(x * inverse_voxel)) + (int64_t{1} << 19);
+    return i & ((int64_t{1} << 20) - 1);
   };
-  return (cell(p.x()) << 42) | (cell(p.y()) << 21) | cell(p.z());
+  return (static_cast<int64_t>(tag & 1u) << 60) | (cell(p.x()) << 40) | (cell(p.y()) << 20) | cell(p.z());
 }
 
 inline uint64_t hash_key(int64_t key) {

@@ -77,7 +77,8 @@ Estimator::Estimator(const EstimatorSettings& settings, const geometry::PinholeC
       camera_(camera),
       depth_unit_m_(depth_unit_m),
       arena_(arena),
-      policy_(settings.max_frames) {
+      policy_(settings.max_frames),
+      hand_gate_(settings.hand_jump_gate_m) {
   layout(arena_);
   if (!arena_.measuring() && !arena_.exhausted()) rays_.build(camera_, ray_storage_);
 }
@@ -91,7 +92,9 @@ void Estimator::layout(Arena& arena) {
   const size_t capacity = settings_.max_points_per_frame;
   ray_storage_ = arena.allocate<cloud::Vec2f>(pixels);
   background_depth_ = arena.allocate<uint16_t>(pixels);
-  background_cloud_.reserve(arena, capacity);
+  // The background is where the part is segmented: it gets more points.
+  const size_t background_capacity = settings_.background_capacity_factor * capacity;
+  background_cloud_.reserve(arena, background_capacity);
   for (int s = 0; s < settings_.max_frames; ++s) {
     Slot& slot = slots_[static_cast<size_t>(s)];
     slot.depth = arena.allocate<uint16_t>(pixels);
@@ -103,7 +106,7 @@ void Estimator::layout(Arena& arena) {
   labels_ = arena.allocate<cloud::PixelLabel>(pixels);
   pixel_scratch_ = arena.allocate<uint8_t>(pixels);
   person_scratch_ = arena.allocate<uint8_t>(pixels);
-  voxels_.reserve(arena, capacity);
+  voxels_.reserve(arena, background_capacity);
   fit_scratch_ = arena.allocate<unsigned char>(fit::track_fit_scratch_bytes(settings_.max_frame_records));
   fit_points_ = arena.allocate<Vec3>(settings_.max_frame_records);
   fit_states_ = arena.allocate<double>(settings_.max_frame_records);
@@ -113,10 +116,10 @@ void Estimator::layout(Arena& arena) {
   const size_t refine_pairs =
       frames * (static_cast<size_t>(settings_.config.refine_max_points) + track::kHandKeypoints);
   pairs_ = arena.allocate<align::Correspondence>(std::max(alignment_pairs, refine_pairs));
-  part_flags_ = arena.allocate<uint8_t>(capacity);
-  refine_flags_ = arena.allocate<uint8_t>(capacity);
-  cluster_of_ = arena.allocate<int32_t>(capacity);
-  cluster_queue_ = arena.allocate<uint32_t>(capacity);
+  part_flags_ = arena.allocate<uint8_t>(background_capacity);
+  refine_flags_ = arena.allocate<uint8_t>(background_capacity);
+  cluster_of_ = arena.allocate<int32_t>(background_capacity);
+  cluster_queue_ = arena.allocate<uint32_t>(background_capacity);
 }
 
 cloud::DepthView Estimator::view_of(const uint16_t* depth, size_t stride_px) const {
@@ -132,6 +135,7 @@ artseg_status Estimator::set_background(const uint16_t* depth, size_t stride_px)
   background_set_ = true;
   background_cloud_built_ = false;
   policy_ = buffer::CoveragePolicy(settings_.max_frames);
+  hand_gate_.reset();
   for (Slot& slot : slots_) slot.frame_index = -1;
   hand_frames_ = 0;
   frames_pushed_ = 0;
@@ -214,6 +218,8 @@ artseg_status Estimator::push_frame(const uint16_t* depth, size_t stride_px, con
   track::HandObservation hand;
   if (keypoints_uvc != nullptr) {
     hand = track::observe_hand(view, camera_, keypoints_uvc, person, settings_.hand);
+    // A detector jump is no hand in this frame.
+    if (hand.detected && !hand_gate_.accept(hand.centroid_m)) hand.detected = false;
   }
   FrameRecord record;
   record.frame_index = frame_index;
@@ -339,7 +345,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   align::IcpReport report = align::align_frames(frame_span, joint, settings_.icp, pairs_);
   result.type_confidence = track.type_confidence;
   geometry::Joint other;
-  if (track.type_confidence < settings_.type_depth_check_below &&
+  if (track.type_confidence <= settings_.type_depth_check_max_confidence &&
       alternative_joint(track, fit_points_.data(), n_hand, other)) {
     // fit_states_ is free scratch now: reuse it for the other joint's states.
     fit::initial_states(fit_points_.data(), n_hand, other, fit_states_.data());
@@ -349,7 +355,23 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
       return r.pair_count > 0 ? r.final_cost / static_cast<double>(r.pair_count) : 1e300;
     };
     result.iterations += static_cast<uint32_t>(other_report.lm_iterations);
-    if (mean_cost(other_report) < mean_cost(report)) {
+    // Revolute can mimic prismatic with a far axis: it wins only when its
+    // radius is that of real furniture and it explains the depth clearly better.
+    const Eigen::Vector3d hand0 = frames[1].hand_m.cast<double>();
+    const auto plausible = [&](const align::JointEstimate& e) {
+      if (e.joint.type != geometry::JointType::kRevolute) return true;
+      const Eigen::Vector3d offset = hand0 - e.joint.point;
+      const double radius = (offset - offset.dot(e.joint.direction) * e.joint.direction).norm();
+      return radius >= settings_.revolute_min_radius_m && radius <= settings_.revolute_max_radius_m;
+    };
+    const bool other_is_revolute = other_joint.joint.type == geometry::JointType::kRevolute;
+    const align::JointEstimate& revolute = other_is_revolute ? other_joint : joint;
+    const align::IcpReport& revolute_report = other_is_revolute ? other_report : report;
+    const align::IcpReport& prismatic_report = other_is_revolute ? report : other_report;
+    const bool revolute_wins = plausible(revolute) && revolute_report.pair_count > 0 &&
+                               mean_cost(revolute_report) <
+                                   settings_.type_revolute_cost_ratio * mean_cost(prismatic_report);
+    if (revolute_wins == other_is_revolute) {
       joint = other_joint;
       report = other_report;
       result.type_confidence = 0.5 + 0.5 * (1.0 - track.type_confidence);  // overruled

@@ -19,6 +19,7 @@
 #include "pipeline/settings.hpp"
 #include "refine/refine.hpp"
 #include "segment/part_mask.hpp"
+#include "track/hand_gate.hpp"
 #include "track/hand_track.hpp"
 #include "util/arena.hpp"
 
@@ -109,6 +110,7 @@ class Estimator {
   // Buffered frames.
   std::array<Slot, buffer::kMaxSlots> slots_{};
   buffer::CoveragePolicy policy_;
+  track::HandGate hand_gate_;
   int64_t hand_frames_ = 0;
   int64_t frames_pushed_ = 0;
   // Per-frame records (thinned by halving when full).

@@ -23,10 +23,15 @@ struct EstimatorSettings {
   int refine_rounds = 2;
   int max_frames = 15;
   size_t max_points_per_frame = 12000;
+  size_t background_capacity_factor = 2;  // the background cloud holds this many times more
   size_t max_queries_per_frame = 256;
   size_t max_frame_records = 4096;
   float query_voxel_m = 0.05f;
-  double type_depth_check_below = 0.9;
+  double type_depth_check_max_confidence = 1.0;
+  double type_revolute_cost_ratio = 0.9;
+  double hand_jump_gate_m = 0.3;
+  double revolute_min_radius_m = 0.03;
+  double revolute_max_radius_m = 1.5;
   int min_frames = 3;
   // Frames that moved less than this from the reference do not vote in the
   // segmentation (they cannot tell the part from the static scene).

@@ -71,7 +71,8 @@ TEST_CASE("pixel labels: invalid, person (grown), static, dynamic") {
   frame[at(10, 10)] = 0;        // no measurement
   frame[at(11, 10)] = 6000;     // beyond range
   frame[at(20, 20)] = 1900;     // 10 cm closer: dynamic
-  bg[at(30, 30)] = 0;           // background unknown: dynamic
+  for (int v = 27; v <= 33; ++v)
+    for (int u = 27; u <= 33; ++u) bg[at(u, v)] = 0;  // background unknown around (30, 30): dynamic
   std::vector<uint8_t> person(kW * kH, 0);
   person[at(50, 40)] = 255;
   std::vector<uint8_t> scratch(kW * kH);
@@ -94,6 +95,31 @@ TEST_CASE("pixel labels: invalid, person (grown), static, dynamic") {
                MaskView{}, settings, Span<uint8_t>(scratch.data(), scratch.size()),
                Span<PixelLabel>(labels.data(), labels.size()));
   CHECK(labels[at(50, 40)] == PixelLabel::kStatic);
+}
+
+TEST_CASE("a depth edge that jitters by a pixel is static, real motion is not") {
+  std::vector<uint16_t> bg(kW * kH), frame(kW * kH);
+  for (int v = 0; v < kH; ++v) {
+    for (int u = 0; u < kW; ++u) {
+      bg[at(u, v)] = u < 40 ? 1500 : 2500;      // an edge at column 40
+      frame[at(u, v)] = u < 41 ? 1500 : 2500;   // seen one pixel to the right
+    }
+  }
+  frame[at(10, 10)] = 1400;  // 10 cm of real motion
+  std::vector<uint8_t> scratch(kW * kH);
+  std::vector<PixelLabel> labels(kW * kH);
+  LabelSettings settings;
+  const auto label = [&](int search_px) {
+    settings.static_search_px = search_px;
+    label_pixels(DepthView{frame.data(), kW, kH, kW, 0.001}, DepthView{bg.data(), kW, kH, kW, 0.001}, MaskView{},
+                 settings, Span<uint8_t>(scratch.data(), scratch.size()),
+                 Span<PixelLabel>(labels.data(), labels.size()));
+  };
+  label(0);
+  CHECK(labels[at(40, 20)] == PixelLabel::kDynamic);  // without the search the edge "moves"
+  label(2);
+  CHECK(labels[at(40, 20)] == PixelLabel::kStatic);
+  CHECK(labels[at(10, 10)] == PixelLabel::kDynamic);
 }
 
 TEST_CASE("normals of a tilted plane match the analytic normal and face the camera") {
