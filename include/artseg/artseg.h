@@ -110,8 +110,20 @@ typedef struct artseg_config_t {
   double revolute_max_radius_m;
   /* A circle with a smaller radius is no real revolute part handle path. Default 0.03 m. */
   double revolute_min_radius_m;
-  /* The trajectory must span at least this distance to tell a joint. Default 0.02 m. */
+  /* The trajectory must span at least this distance to tell a joint. Default 0.02 m.
+   * Measured robustly: the largest distance between the median of the first few
+   * points and the median of any few consecutive ones (noise and one outlier
+   * do not count as motion). */
   double min_motion_m;
+  /* The type decision (beyond the paper's bare 30-degree rule): a straight
+   * track's slow wobble (the grip slides, the arm is compliant) bends it, so the
+   * circle's bow b = r (1 - cos(swept / 2)) is explained by the line model at a
+   * cost of b^2 / (2 * bow_scale^2) in log-odds. Default 0.006 m (tuned on
+   * simulated tracks with 1-3 cm wobble, tests/support/track_sim.hpp). */
+  double revolute_bow_scale_m;
+  /* The log-odds the circle must win by: revolute when
+   * min(dBIC / 2, b^2 / (2 bow_scale^2)) exceeds this. Default 5. Range [0, 100]. */
+  double revolute_min_log_odds;
 } artseg_config_t;
 
 /* Fills *config with the defaults. NULL is ignored. */

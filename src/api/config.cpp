@@ -25,6 +25,11 @@ class Checker {
       fail("%s must be in (0, 1] (got %g)", field, value);
     }
   }
+  void in_range(const char* field, double value, double min_value, double max_value) {
+    if (!failed_ && !(std::isfinite(value) && value >= min_value && value <= max_value)) {
+      fail("%s must be in [%g, %g] (got %g)", field, min_value, max_value, value);
+    }
+  }
   void count(const char* field, uint32_t value, uint32_t min_value, uint32_t max_value) {
     if (!failed_ && (value < min_value || value > max_value)) {
       fail("%s must be in [%u, %u] (got %u)", field, static_cast<unsigned>(min_value),
@@ -65,6 +70,9 @@ extern "C" void artseg_config_default(artseg_config_t* config) {
   config->revolute_max_radius_m = 1.5;  // beyond any real door, lid or oven door
   config->revolute_min_radius_m = 0.03;
   config->min_motion_m = 0.02;
+  // Type decision (ours, tuned on simulated tracks; see tests/fit/test_type_decision.cpp).
+  config->revolute_bow_scale_m = 0.006;
+  config->revolute_min_log_odds = 5.0;
 }
 
 extern "C" artseg_status artseg_config_validate(const artseg_config_t* config, char* message,
@@ -86,5 +94,7 @@ extern "C" artseg_status artseg_config_validate(const artseg_config_t* config, c
   check.less("revolute_min_radius_m", config->revolute_min_radius_m, "revolute_max_radius_m",
              config->revolute_max_radius_m);
   check.positive("min_motion_m", config->min_motion_m, 100.0);
+  check.positive("revolute_bow_scale_m", config->revolute_bow_scale_m, 10.0);
+  check.in_range("revolute_min_log_odds", config->revolute_min_log_odds, 0.0, 100.0);
   return check.failed() ? ARTSEG_ERR_INVALID_CONFIG : ARTSEG_OK;
 }

@@ -44,18 +44,20 @@ geometry::Joint revolute_joint(const CircleFit& circle, const SweptAngle& swept)
 }  // namespace
 
 size_t track_fit_scratch_bytes(size_t n) {
-  return 3 * n + 2 * n * sizeof(double) + 2 * kScratchAlign;
+  return n * sizeof(Vec3) + 2 * n * sizeof(double) + 4 * n + kScratchAlign;
 }
 
 TrackFitScratch make_track_fit_scratch(void* buffer, size_t n) {
   TrackFitScratch s;
   auto address = reinterpret_cast<uintptr_t>(buffer);
   address = (address + kScratchAlign - 1) & ~static_cast<uintptr_t>(kScratchAlign - 1);
-  s.residuals = reinterpret_cast<double*>(address);
+  s.smooth_points = reinterpret_cast<Vec3*>(address);
+  s.residuals = reinterpret_cast<double*>(s.smooth_points + n);
   auto* bytes = reinterpret_cast<uint8_t*>(s.residuals + 2 * n);
-  s.line_inliers = bytes;
-  s.circle_inliers = bytes + n;
-  s.kept = bytes + 2 * n;
+  s.not_jump = bytes;
+  s.line_inliers = bytes + n;
+  s.circle_inliers = bytes + 2 * n;
+  s.kept = bytes + 3 * n;
   return s;
 }
 
@@ -82,29 +84,43 @@ artseg_status fit_track(const Vec3* points, size_t n, const artseg_config_t& con
   }
   if (!(track_extent(points, n) >= config.min_motion_m)) return ARTSEG_ERR_DEGENERATE_MOTION;
 
+  // Outlier rejection first: drop the points that jump off the smooth track.
+  size_t m = reject_jumps(points, n, config.ransac_inlier_distance_m, scratch.residuals,
+                          scratch.not_jump);
+  if (m < 3) {
+    for (size_t i = 0; i < n; ++i) scratch.not_jump[i] = 1;
+    m = n;
+  }
+  Vec3* smooth = scratch.smooth_points;
+  for (size_t i = 0, k = 0; i < n; ++i) {
+    if (scratch.not_jump[i] != 0) smooth[k++] = points[i];
+  }
+  out->smooth_count = m;
+
   const RansacSettings ransac = ransac_settings(config);
-  out->line = fit_line(points, n, ransac, config.line_loss_scale_m, scratch.line_inliers);
+  out->line = fit_line(smooth, m, ransac, config.line_loss_scale_m, scratch.line_inliers);
   if (out->line.status != FitStatus::kOk || out->line.inlier_count < 2) {
     return ARTSEG_ERR_FIT_FAILED;
   }
-  out->circle = fit_circle(points, n, ransac, config.circle_loss_scale_m, scratch.circle_inliers);
+  out->circle = fit_circle(smooth, m, ransac, config.circle_loss_scale_m, scratch.circle_inliers);
   if (out->circle.status == FitStatus::kOk) {
-    out->swept = swept_angle(points, scratch.circle_inliers, n, out->circle.circle);
+    out->swept = swept_angle(smooth, scratch.circle_inliers, m, out->circle.circle);
   }
-  out->evidence = gather_type_evidence(points, n, out->line.line, scratch.line_inliers, out->circle,
+  out->evidence = gather_type_evidence(smooth, m, out->line.line, scratch.line_inliers, out->circle,
                                        scratch.circle_inliers, out->swept, config, scratch.kept,
                                        scratch.residuals);
   out->decision = decide_type(out->evidence, config);
   out->type_confidence = out->decision.confidence;
 
+  // The reported inliers are counted over every input point.
   if (out->decision.type == geometry::JointType::kRevolute) {
     out->joint = revolute_joint(out->circle, out->swept);
-    out->inlier_count = out->circle.inlier_count;
-    out->rms_residual_m = out->circle.rms_inlier_m;
+    out->inlier_count = mark_circle_inliers(points, n, out->circle.circle, ransac.inlier_distance_m,
+                                            scratch.kept, &out->rms_residual_m);
   } else {
-    out->joint = prismatic_joint(points, n, out->line, scratch.line_inliers);
-    out->inlier_count = out->line.inlier_count;
-    out->rms_residual_m = out->line.rms_inlier_m;
+    out->joint = prismatic_joint(smooth, m, out->line, scratch.line_inliers);
+    out->inlier_count = mark_line_inliers(points, n, out->line.line, ransac.inlier_distance_m,
+                                          scratch.kept, &out->rms_residual_m);
   }
   if (states_out != nullptr) initial_states(points, n, out->joint, states_out);
   return ARTSEG_OK;

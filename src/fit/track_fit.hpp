@@ -11,6 +11,7 @@
 #include "fit/circle_fit.hpp"
 #include "fit/fit_types.hpp"
 #include "fit/line_fit.hpp"
+#include "fit/jump_rejection.hpp"
 #include "fit/swept_angle.hpp"
 #include "fit/type_decision.hpp"
 #include "geometry/joint.hpp"
@@ -19,10 +20,12 @@ namespace artseg::fit {
 
 // Per-point working memory of fit_track, as views into one caller buffer.
 struct TrackFitScratch {
-  uint8_t* line_inliers = nullptr;    // n
-  uint8_t* circle_inliers = nullptr;  // n
-  uint8_t* kept = nullptr;            // n
+  Vec3* smooth_points = nullptr;      // n: the points that pass the jump rejection, in time order
   double* residuals = nullptr;        // 2 n
+  uint8_t* not_jump = nullptr;        // n: 1 = passed the jump rejection (indexed like the input)
+  uint8_t* line_inliers = nullptr;    // n (indexed like smooth_points)
+  uint8_t* circle_inliers = nullptr;  // n (indexed like smooth_points)
+  uint8_t* kept = nullptr;            // n (indexed like smooth_points, then like the input)
 };
 
 // Bytes of scratch fit_track needs for n points (alignment slack included).
@@ -32,6 +35,13 @@ size_t track_fit_scratch_bytes(size_t n);
 // any alignment).
 TrackFitScratch make_track_fit_scratch(void* buffer, size_t n);
 
+// The steps: (1) the checks (count, finite, track_extent >= min_motion_m);
+// (2) outlier rejection first: points that jump away from their temporal
+// neighbours by more than the RANSAC inlier distance are dropped
+// (fit/jump_rejection.hpp); (3) RANSAC + refinement of a line and a circle
+// on the remaining points; (4) the swept angle of the circle's inliers;
+// (5) the type decision (fit/type_decision.hpp); (6) the joint (Eq. 4) and
+// the initial states of every input point.
 struct TrackFit {
   geometry::Joint joint;      // type, direction (oriented, Eq. 4), axis point
   double type_confidence = 0.5;
@@ -40,7 +50,8 @@ struct TrackFit {
   SweptAngle swept;           // of the circle's inliers about its centre
   TypeEvidence evidence;
   TypeDecision decision;
-  size_t inlier_count = 0;    // within the inlier distance of the chosen model
+  size_t smooth_count = 0;    // points that passed the jump rejection
+  size_t inlier_count = 0;    // input points within the inlier distance of the chosen model
   double rms_residual_m = 0.0;  // of those inliers to the chosen model
 };
 

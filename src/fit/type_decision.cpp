@@ -8,6 +8,7 @@ namespace artseg::fit {
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
 // The residual floor per point (m): below the noise of any depth sensor, it
 // only keeps the log-ratio finite for synthetic noise-free input.
 constexpr double kResidualFloor_m = 1e-4;
@@ -80,6 +81,7 @@ TypeEvidence gather_type_evidence(const Vec3* points, size_t n, const Line3& lin
   // BIC penalty k log(D n), both with the effective count.
   const double observations = kResidualDims * ev.effective_count;
   ev.delta_bic = observations * log_ratio - kExtraCircleParams * std::log(observations);
+  ev.bow_m = ev.radius_m * (1.0 - std::cos(0.5 * std::min(ev.swept_angle_rad, kPi)));
   return ev;
 }
 
@@ -102,8 +104,11 @@ TypeDecision decide_type(const TypeEvidence& ev, const artseg_config_t& config) 
     out.confidence = logistic_confidence(out.score);
     return out;
   }
-  // Log-odds of revolute: half the BIC difference approximates the log Bayes factor.
-  out.score = 0.5 * ev.delta_bic;
+  // Log-odds of revolute: half the BIC difference approximates the log Bayes
+  // factor; the wobble explains a bow b at a cost of b^2 / (2 scale^2).
+  const double bow_units = ev.bow_m / config.revolute_bow_scale_m;
+  out.score = std::min(0.5 * ev.delta_bic, 0.5 * bow_units * bow_units) -
+              config.revolute_min_log_odds;
   out.type = out.score > 0.0 ? geometry::JointType::kRevolute : geometry::JointType::kPrismatic;
   out.confidence = logistic_confidence(out.score);
   return out;

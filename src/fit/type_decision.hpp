@@ -1,8 +1,17 @@
 // The joint type decision from a track's line and circle fits (ALGORITHM.md
-// stage 2): outlier rejection, a penalised line-vs-circle comparison whose
-// sample count is deflated by the residuals' correlation length, the radius
-// prior of real furniture and the swept angle (the paper's 30-degree rule)
-// as evidence, and a confidence in [0.5, 1].
+// stage 2), after the jump rejection of fit_track:
+//   - a circle outside [revolute_min_radius_m, revolute_max_radius_m] is a line;
+//   - otherwise the log-odds of revolute is
+//       min(dBIC / 2, bow^2 / (2 revolute_bow_scale_m^2)) - revolute_min_log_odds
+//     dBIC: the BIC difference of line and circle (2 extra parameters) with the
+//     sample count deflated by the circle residuals' correlation length;
+//     bow: the circle's sagitta over the swept angle. The min says: the circle
+//     must explain the data better than the line (BIC) AND bend more than a
+//     straight track's slow wobble would (a 1-3 cm wobble can bend a 10 cm
+//     pull into a 90-degree "arc" of 7 cm radius, whose bow is still small).
+//     The swept angle (the paper's 30-degree rule) enters through the bow; a
+//     separate 30-degree term added nothing on the tuning tracks (measured).
+//   - confidence = logistic(|log-odds|), in [0.5, 1].
 #pragma once
 
 #include <cstddef>
@@ -27,6 +36,7 @@ struct TypeEvidence {
   double correlation_length = 1.0;  // of the circle residuals along the track, samples
   double effective_count = 0.0;     // kept_count / correlation_length
   double delta_bic = 0.0;           // BIC(line) - BIC(circle) with the deflated count: > 0 favours the circle
+  double bow_m = 0.0;  // the circle's sagitta over its swept angle, r (1 - cos(min(swept, pi) / 2))
 };
 
 enum class DecisionReason {

@@ -24,6 +24,8 @@ TEST_CASE("the default config holds the paper's constants and validates") {
   CHECK(config.ransac_stop_inlier_fraction == 0.9);
   CHECK(config.circle_loss_scale_m == 0.01);
   CHECK(config.revolute_min_swept_angle_rad == Approx(30.0 * M_PI / 180.0));
+  CHECK(config.revolute_bow_scale_m == 0.006);
+  CHECK(config.revolute_min_log_odds == 5.0);
   artseg_status status;
   CHECK(validate_message(config, &status).empty());
   CHECK(status == ARTSEG_OK);
@@ -50,6 +52,8 @@ TEST_CASE("each out-of-range field is named in the message") {
        }},
       {"revolute_min_radius_m", [](artseg_config_t& c) { c.revolute_min_radius_m = 2.0; }},
       {"min_motion_m", [](artseg_config_t& c) { c.min_motion_m = -0.1; }},
+      {"revolute_bow_scale_m", [](artseg_config_t& c) { c.revolute_bow_scale_m = 0.0; }},
+      {"revolute_min_log_odds", [](artseg_config_t& c) { c.revolute_min_log_odds = -1.0; }},
   };
   (void)nan;
   for (const Case& c : cases) {
