@@ -18,7 +18,15 @@ constexpr double kResidualDims = 2.0;
 // The circle's extra parameters over the line's (6 vs 4).
 constexpr double kExtraCircleParams = 2.0;
 
-double logistic_confidence(double score) { return 1.0 / (1.0 + std::exp(-std::abs(score))); }
+// The log-odds above are overconfident (the wobble prior is crude): the
+// confidence is logistic(kConfidenceScale * |log-odds|), the scale fitted by
+// log-loss on the tuning tracks (seeds 3..1502 of tests/support/track_sim;
+// confidence bins 0.5-0.6 ... 0.9-1.0 then held 69, 83, 88, 90, 95 % right).
+constexpr double kConfidenceScale = 0.3;
+
+double logistic_confidence(double score) {
+  return 1.0 / (1.0 + std::exp(-kConfidenceScale * std::abs(score)));
+}
 
 }  // namespace
 

@@ -11,7 +11,8 @@
 //     pull into a 90-degree "arc" of 7 cm radius, whose bow is still small).
 //     The swept angle (the paper's 30-degree rule) enters through the bow; a
 //     separate 30-degree term added nothing on the tuning tracks (measured).
-//   - confidence = logistic(|log-odds|), in [0.5, 1].
+//   - confidence = logistic(0.3 |log-odds|), in [0.5, 1] (the 0.3 calibrated on
+//     the tuning tracks, see type_decision.cpp).
 #pragma once
 
 #include <cstddef>
