@@ -112,13 +112,17 @@ artseg_status fit_track(const Vec3* points, size_t n, const artseg_config_t& con
   out->decision = decide_type(out->evidence, config);
   out->type_confidence = out->decision.confidence;
 
+  out->prismatic_candidate = prismatic_joint(smooth, m, out->line, scratch.line_inliers);
+  out->revolute_available = out->circle.status == FitStatus::kOk;
+  if (out->revolute_available) out->revolute_candidate = revolute_joint(out->circle, out->swept);
+
   // The reported inliers are counted over every input point.
   if (out->decision.type == geometry::JointType::kRevolute) {
-    out->joint = revolute_joint(out->circle, out->swept);
+    out->joint = out->revolute_candidate;
     out->inlier_count = mark_circle_inliers(points, n, out->circle.circle, ransac.inlier_distance_m,
                                             scratch.kept, &out->rms_residual_m);
   } else {
-    out->joint = prismatic_joint(smooth, m, out->line, scratch.line_inliers);
+    out->joint = out->prismatic_candidate;
     out->inlier_count = mark_line_inliers(points, n, out->line.line, ransac.inlier_distance_m,
                                           scratch.kept, &out->rms_residual_m);
   }

@@ -45,6 +45,12 @@ TrackFitScratch make_track_fit_scratch(void* buffer, size_t n);
 struct TrackFit {
   geometry::Joint joint;      // type, direction (oriented, Eq. 4), axis point
   double type_confidence = 0.5;
+  // Both candidates, for an estimator that lets the depth alignment decide an
+  // ambiguous track (ALGORITHM.md stage 2): the prismatic joint of the line
+  // (always) and the revolute joint of the circle (when revolute_available).
+  geometry::Joint prismatic_candidate;
+  geometry::Joint revolute_candidate;
+  bool revolute_available = false;
   LineFit line;               // the refined line (point nearest the first inlier)
   CircleFit circle;           // the refined circle (status kDegenerate if collinear)
   SweptAngle swept;           // of the circle's inliers about its centre

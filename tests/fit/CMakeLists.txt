@@ -3,6 +3,7 @@ artseg_add_test(test_fit
   test_jacobians.cpp
   test_ransac.cpp
   test_swept_angle.cpp
+  test_track_fit.cpp
   test_fit_track_api.cpp)
 # The core fit allocates nothing: a counting global operator new proves it.
 artseg_add_test(test_fit_no_alloc test_fit_no_alloc.cpp)
