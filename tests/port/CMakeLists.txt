@@ -4,10 +4,23 @@ artseg_add_test(test_port_io
   test_openpose_keypoints.cpp
   test_result_io.cpp
   test_trajectory_file.cpp
-  test_mutated_inputs.cpp)
+  test_mutated_inputs.cpp
+  test_recording_perf.cpp)
 # OpenCV is linked here only as an oracle (what does OpenCV itself read back?).
 find_package(ArtsegOpenCV REQUIRED)
 target_link_libraries(test_port_io PRIVATE artseg_port ArtsegOpenCV::imgcodecs)
 target_compile_definitions(test_port_io PRIVATE
   ARTSEG_TRACKS_DIR="${PROJECT_SOURCE_DIR}/fixtures/tracks")
 
+# Runs the built `artseg` executable on the bundled trajectories.
+artseg_add_test(test_cli_fit_track test_cli_fit_track.cpp)
+target_link_libraries(test_cli_fit_track PRIVATE artseg_port)
+target_compile_definitions(test_cli_fit_track PRIVATE
+  ARTSEG_CLI_PATH="$<TARGET_FILE:artseg_cli>"
+  ARTSEG_TRACKS_DIR="${PROJECT_SOURCE_DIR}/fixtures/tracks")
+add_dependencies(test_cli_fit_track artseg_cli)
+# A cross build runs the CLI through the same emulator as the tests.
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " _artseg_cli_emulator)
+  target_compile_definitions(test_cli_fit_track PRIVATE ARTSEG_CLI_EMULATOR="${_artseg_cli_emulator}")
+endif()
