@@ -14,6 +14,8 @@ inline constexpr const char* kFramesFolder = "frames";
 inline constexpr const char* kResultFile = "result.json";
 inline constexpr const char* kMasksFolder = "masks";
 inline constexpr int kMaxFrameIndex = 999999;  // six digits
+// | |direction| - 1 | accepted for a ground-truth direction (reader and writer).
+inline constexpr double kUnitDirectionTolerance = 1e-3;
 
 // The kinds of per-frame files, with their suffix ("_depth.png", ...).
 enum class FrameFileKind { kDepth, kKeypoints, kPerson, kColor, kPart };

@@ -17,8 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kUnitDirectionTolerance = 1e-3;  // |‖direction‖ − 1| accepted in ground truth
-
 bool is_file(const std::string& path) {
   std::error_code ec;
   return fs::is_regular_file(path, ec);

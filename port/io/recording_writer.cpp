@@ -1,5 +1,6 @@
 #include "io/recording_writer.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -70,6 +71,27 @@ void remove_absent_optional_files(const std::string& dir, const Frame& frame) {
   if (!frame.part_mask) remove_file_if_present(frame_file(dir, frame.index, FrameFileKind::kPart));
 }
 
+// What the reader would refuse in ground_truth.json, refused before writing.
+void validate_ground_truth(const std::string& dir, const GroundTruth& truth, size_t frame_count) {
+  if (truth.type != "prismatic" && truth.type != "revolute") {
+    throw IoError(dir, "ground truth type must be \"prismatic\" or \"revolute\", got \"" + truth.type + "\"");
+  }
+  if (truth.states.size() != frame_count) {
+    throw IoError(dir, "ground truth has " + std::to_string(truth.states.size()) + " states for " +
+                           std::to_string(frame_count) + " frames");
+  }
+  const std::array<double, 3>& d = truth.direction;
+  const double norm = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  if (!(std::fabs(norm - 1.0) <= kUnitDirectionTolerance)) {
+    throw IoError(dir, "ground truth direction must be a unit vector, its norm is " + std::to_string(norm));
+  }
+  const std::string unit = truth.type == "prismatic" ? "m" : "rad";
+  if (!truth.state_unit.empty() && truth.state_unit != unit) {
+    throw IoError(dir, "ground truth states of a " + truth.type + " joint are in \"" + unit + "\", got \"" +
+                           truth.state_unit + "\"");
+  }
+}
+
 }  // namespace
 
 void validate_recording(const std::string& dir, const Recording& recording) {
@@ -96,10 +118,7 @@ void validate_recording(const std::string& dir, const Recording& recording) {
     if (frame.color) require_camera_size(dir, name + " colour", *frame.color, camera);
     if (frame.part_mask) require_camera_size(dir, name + " part mask", *frame.part_mask, camera);
   }
-  if (recording.ground_truth && recording.ground_truth->states.size() != recording.frames.size()) {
-    throw IoError(dir, "ground truth has " + std::to_string(recording.ground_truth->states.size()) +
-                           " states for " + std::to_string(recording.frames.size()) + " frames");
-  }
+  if (recording.ground_truth) validate_ground_truth(dir, *recording.ground_truth, recording.frames.size());
 }
 
 std::string format_manifest(const Recording& recording) {

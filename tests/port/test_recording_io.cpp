@@ -346,6 +346,20 @@ TEST_CASE("the writer refuses inconsistent recordings and unwritable folders") {
     CHECK_THAT(test::io_error_of([&] { io::write_recording(dir / "out", recording); }),
                Contains("ground truth has 4 states for 5 frames"));
   }
+  SECTION("ground truth the reader would refuse") {
+    recording.ground_truth->type = "ball";
+    CHECK_THAT(test::io_error_of([&] { io::write_recording(dir / "out", recording); }),
+               Contains("ground truth type must be"));
+    recording.ground_truth->type = "revolute";
+    recording.ground_truth->direction = {0.0, -2.0, 0.0};
+    CHECK_THAT(test::io_error_of([&] { io::write_recording(dir / "out", recording); }),
+               Contains("ground truth direction must be a unit vector"));
+    recording.ground_truth->direction = {0.0, -1.0, 0.0};
+    recording.ground_truth->state_unit = "m";
+    CHECK_THAT(test::io_error_of([&] { io::write_recording(dir / "out", recording); }),
+               Contains("are in \"rad\", got \"m\""));
+    CHECK_FALSE(std::filesystem::exists(dir / "out"));
+  }
   SECTION("non-finite ground truth") {
     recording.ground_truth->states[1] = std::numeric_limits<double>::quiet_NaN();
     CHECK_THAT(test::io_error_of([&] { io::write_recording(dir / "out", recording); }),
