@@ -45,10 +45,12 @@ std::optional<HandKeypoints> parse_hand(const Json& person, const char* key, con
   return hand;
 }
 
-Json hand_json(const std::optional<HandKeypoints>& hand) {
+Json hand_json(const std::optional<HandKeypoints>& hand, const std::string& source) {
   Json values = Json::array();
   if (hand) {
-    for (float value : hand->uvc) values.push_back(static_cast<double>(value));
+    for (float value : hand->uvc) {
+      values.push_back(require_finite_for_writing(static_cast<double>(value), source, "keypoint value"));
+    }
   }
   return values;
 }
@@ -78,7 +80,8 @@ std::vector<PersonKeypoints> read_openpose_keypoints(const std::string& path) {
   return parse_openpose_keypoints(read_file_text(path), path);
 }
 
-std::string format_openpose_keypoints(const std::vector<PersonKeypoints>& people) {
+std::string format_openpose_keypoints(const std::vector<PersonKeypoints>& people,
+                                      const std::string& source) {
   Json root;
   root["version"] = 1.3;
   root["people"] = Json::array();
@@ -86,8 +89,8 @@ std::string format_openpose_keypoints(const std::vector<PersonKeypoints>& people
     Json entry;
     entry["person_id"] = Json::array({-1});
     entry["pose_keypoints_2d"] = Json::array();
-    entry[kOpenPoseHandLeftKey] = hand_json(person.left);
-    entry[kOpenPoseHandRightKey] = hand_json(person.right);
+    entry[kOpenPoseHandLeftKey] = hand_json(person.left, source);
+    entry[kOpenPoseHandRightKey] = hand_json(person.right, source);
     root["people"].push_back(entry);
   }
   return root.dump() + "\n";

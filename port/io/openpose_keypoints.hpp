@@ -26,7 +26,9 @@ std::vector<PersonKeypoints> parse_openpose_keypoints(const std::string& text,
 std::vector<PersonKeypoints> read_openpose_keypoints(const std::string& path);
 
 // The text OpenPose would write for these people (version 1.3; an absent hand is []).
-std::string format_openpose_keypoints(const std::vector<PersonKeypoints>& people);
+// IoError naming `source` for a NaN or infinite value (JSON cannot hold it).
+std::string format_openpose_keypoints(const std::vector<PersonKeypoints>& people,
+                                      const std::string& source = "keypoints");
 
 // The chosen hand ("right" | "left") of the person whose hand has the highest
 // summed confidence; nullptr if no person has that hand with confidence > 0.

@@ -166,8 +166,8 @@ void write_frame(const std::string& dir, const Frame& frame) {
   require_frame_index(dir, frame.index);
   make_directories(join_path(dir, kFramesFolder));
   write_depth_png(frame_file(dir, frame.index, FrameFileKind::kDepth), frame.depth);
-  write_file_atomic(frame_file(dir, frame.index, FrameFileKind::kKeypoints),
-                    format_openpose_keypoints(frame.people));
+  const std::string keypoints_path = frame_file(dir, frame.index, FrameFileKind::kKeypoints);
+  write_file_atomic(keypoints_path, format_openpose_keypoints(frame.people, keypoints_path));
   if (frame.person_mask) write_mask_png(frame_file(dir, frame.index, FrameFileKind::kPerson), *frame.person_mask);
   if (frame.color) write_color_png(frame_file(dir, frame.index, FrameFileKind::kColor), *frame.color);
   if (frame.part_mask) write_mask_png(frame_file(dir, frame.index, FrameFileKind::kPart), *frame.part_mask);

@@ -1,5 +1,6 @@
 // OpenPose --write_json keypoint files of every shape OpenPose writes, and the
 // malformed ones the parser must refuse.
+#include <limits>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -146,6 +147,14 @@ TEST_CASE("OpenPose: malformed keypoint files name the file and the problem") {
              Contains("hand_left_keypoints_2d: expected an array, got string"));
   CHECK_THAT(error("{\"people\": [7]}"), Contains("people[0]: expected an object, got number"));
   CHECK_THAT(error(""), Contains(src) && Contains("not valid JSON"));
+}
+
+TEST_CASE("OpenPose: NaN keypoints are refused when writing") {
+  std::vector<io::PersonKeypoints> people(1);
+  people[0].left = io::HandKeypoints{};
+  people[0].left->uvc[5] = std::numeric_limits<float>::quiet_NaN();
+  CHECK_THAT(test::io_error_of([&] { io::format_openpose_keypoints(people, "frames/000001_keypoints.json"); }),
+             Contains("frames/000001_keypoints.json") && Contains("non-finite keypoint value"));
 }
 
 TEST_CASE("OpenPose: a missing file is an IoError naming it") {
