@@ -254,7 +254,7 @@ std::string format_catalog_text(const CatalogReport& report) {
     }
     const Evaluation& e = *row.evaluation;
     cell(e.status, 18);
-    cell(e.ok() ? (e.type_correct ? "ok" : "WRONG") : "-", 9);
+    cell(e.ok() ? (e.type_correct ? "ok" : "WRONG") : "failed", 9);
     right(fixed(e.axis_direction_error_deg, 2), 11);
     right(e.axis_point_error_m ? fixed(*e.axis_point_error_m * 100.0, 2) : "-", 11);
     right(state_cell(e), 11);

@@ -149,3 +149,56 @@ TEST_CASE("summaries: medians and worst values over the ok rows of a method") {
   CHECK(*s.median_state_error_cm == Approx(1.0));
   CHECK(*s.median_state_error_deg == Approx(0.01 * 180.0 / 3.14159265358979323846));
 }
+
+TEST_CASE("a catalog run twice renders once, and reports one row per scene and method") {
+  test::ScratchDir dir("catalog");
+  const std::string scenes = dir / "scenes";
+  std::filesystem::create_directories(scenes);
+  write_scene(scenes + "/b_drawer.json", small_drawer_scene(8));
+  write_scene(scenes + "/a_drawer.json", small_drawer_scene(7));
+  io::write_file_atomic(scenes + "/notes.txt", "not a scene\n");
+  eval::CatalogOptions options;
+  options.scenes_dir = scenes;
+  options.cache_dir = dir / "cache";
+  options.baseline_only = true;
+
+  const eval::CatalogReport first = eval::run_catalog(options);
+  CHECK(first.errors == 0);
+  REQUIRE(first.recordings.size() == 2);
+  CHECK(first.recordings[0].scene == "a_drawer");  // sorted by name
+  CHECK(first.recordings[0].rendered);
+  CHECK(first.recordings[1].rendered);
+  REQUIRE(first.rows.size() == 2);
+  CHECK(first.rows[0].method == eval::kMethodBaseline);
+  REQUIRE(first.summaries.size() == 1);
+  CHECK(first.summaries[0].rows == 2);
+
+  const eval::CatalogReport second = eval::run_catalog(options);
+  REQUIRE(second.recordings.size() == 2);
+  CHECK_FALSE(second.recordings[0].rendered);
+  CHECK_FALSE(second.recordings[1].rendered);
+  CHECK(io::read_file_text(eval::stamp_path(options.cache_dir, "a_drawer")) == first.recordings[0].hash + "\n");
+  // Same recordings, same baseline: the same figures (deterministic), all but the runtime.
+  REQUIRE(second.rows.size() == 2);
+  for (size_t k = 0; k < 2; ++k) {
+    REQUIRE(first.rows[k].evaluation.has_value());
+    REQUIRE(second.rows[k].evaluation.has_value());
+    nlohmann::json a = eval::evaluation_json(*first.rows[k].evaluation);
+    nlohmann::json b = eval::evaluation_json(*second.rows[k].evaluation);
+    CHECK(a["runtime_ms"].is_number());
+    a.erase("runtime_ms");
+    b.erase("runtime_ms");
+    CHECK(a.dump() == b.dump());
+  }
+  const std::string text = eval::format_catalog_text(second);
+  CHECK_THAT(text, Contains("a_drawer"));
+  CHECK_THAT(text, Contains("2 cached"));
+  const nlohmann::json j = eval::catalog_json(second);
+  CHECK(j["rows"].size() == 2);
+  CHECK(j["recordings"][0]["rendered"] == false);
+
+  options.filter = "b_";
+  CHECK(eval::run_catalog(options).recordings.size() == 1);
+  options.filter = "nothing-matches";
+  CHECK_THAT(test::io_error_of([&] { eval::run_catalog(options); }), Contains("no scene file"));
+}
