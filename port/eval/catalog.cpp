@@ -87,6 +87,7 @@ CatalogRow run_method(const std::string& method, const CachedRecording& recordin
       HandBaselineOptions baseline;
       baseline.use_person_masks = options.use_person_masks;
       const io::EstimateResult result = run_hand_baseline(recording.recording_dir, baseline);
+      io::write_result(io::join_path(options.cache_dir, recording.scene + ".baseline"), result);
       row.evaluation = evaluate_recording(recording.recording_dir, result, "hand baseline", false);
     } else {
       app::EstimateOptions estimate;

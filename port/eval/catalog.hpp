@@ -78,7 +78,8 @@ struct CatalogReport {
 MethodSummary summarize(const std::string& method, const std::vector<CatalogRow>& rows);
 
 // Scene by scene: render (cached), baseline, full estimator (unless
-// baseline_only; its result is also written to <cache>/<stem>.result/).
+// baseline_only). The results are also written, for `artseg eval` and a look
+// at the states: <cache>/<stem>.baseline/ and <cache>/<stem>.result/.
 // Failures of one scene are recorded and the next scene runs.
 CatalogReport run_catalog(const CatalogOptions& options);
 
