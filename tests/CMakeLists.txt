@@ -24,5 +24,8 @@ if(ARTSEG_BUILD_PORT)
   add_subdirectory(fixtures)
 endif()
 
+# Sanitizer build only: canaries proving the sanitizers report and halt.
+add_subdirectory(sanitizers)
+
 # Installs this tree and builds consumer projects against it (label "install").
 add_subdirectory(install)

@@ -79,11 +79,14 @@ run("configure the find_package consumer"
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
     -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF
     -DCMAKE_FIND_USE_CMAKE_SYSTEM_PATH=OFF
+    "-DARTSEG_EXPECTED_PREFIX=${prefix}"
     -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON
     -DCMAKE_DISABLE_FIND_PACKAGE_nanoflann=ON
     "-DARTSEG_EXPECTED_VERSION=${ARTSEG_VERSION}"
     "-DARTSEG_EXPECT_SHARED=${ARTSEG_EXPECT_SHARED}")
-run("build the find_package consumer" "${CMAKE_COMMAND}" --build "${_consumer_build}" ${_config_args})
+message(STATUS "${run_output}")
+run("build the find_package consumer"
+    "${CMAKE_COMMAND}" --build "${_consumer_build}" ${_config_args} --verbose)
 
 set(_programs consumer_c_static consumer_cxx_static)
 if(ARTSEG_EXPECT_SHARED)

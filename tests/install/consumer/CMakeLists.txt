@@ -5,6 +5,7 @@ cmake_minimum_required(VERSION 3.25)
 project(artseg_consumer LANGUAGES C CXX)
 
 set(ARTSEG_EXPECTED_VERSION "" CACHE STRING "The version that must be found (empty: any 0.1)")
+set(ARTSEG_EXPECTED_PREFIX "" CACHE PATH "The prefix artseg must be found in (empty: any)")
 option(ARTSEG_EXPECT_SHARED "The install holds the shared library too" ON)
 
 # An incompatible version request must be refused (SameMinorVersion in 0.x).
@@ -19,6 +20,14 @@ if(ARTSEG_EXPECTED_VERSION AND NOT artseg_VERSION VERSION_EQUAL ARTSEG_EXPECTED_
   message(FATAL_ERROR "found artseg ${artseg_VERSION}, expected ${ARTSEG_EXPECTED_VERSION}")
 endif()
 message(STATUS "artseg ${artseg_VERSION} from ${artseg_DIR}")
+if(ARTSEG_EXPECTED_PREFIX)
+  file(REAL_PATH "${artseg_DIR}" _found_dir)
+  file(REAL_PATH "${ARTSEG_EXPECTED_PREFIX}" _expected_prefix)
+  string(FIND "${_found_dir}/" "${_expected_prefix}/" _at)
+  if(NOT _at EQUAL 0)
+    message(FATAL_ERROR "artseg found in ${_found_dir}, not under ${_expected_prefix}")
+  endif()
+endif()
 
 set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
