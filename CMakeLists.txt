@@ -26,6 +26,9 @@ set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+# Before src/: its $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> needs the variable set
+# on the first configure too.
+include(GNUInstallDirs)
 include(ArtsegWarnings)
 include(ArtsegSanitizers)
 

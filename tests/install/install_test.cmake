@@ -71,7 +71,7 @@ if(NOT _build_type)
 endif()
 run("configure the find_package consumer"
     "${CMAKE_COMMAND}" -S "${ARTSEG_CONSUMER_DIR}" -B "${_consumer_build}"
-    -G "${ARTSEG_GENERATOR}"
+    -G "${ARTSEG_GENERATOR}" --no-warn-unused-cli
     "-DCMAKE_BUILD_TYPE=${_build_type}"
     "-DCMAKE_C_COMPILER=${ARTSEG_C_COMPILER}"
     "-DCMAKE_CXX_COMPILER=${ARTSEG_CXX_COMPILER}"
