@@ -71,7 +71,7 @@ if(NOT _build_type)
 endif()
 run("configure the find_package consumer"
     "${CMAKE_COMMAND}" -S "${ARTSEG_CONSUMER_DIR}" -B "${_consumer_build}"
-    -G "${ARTSEG_GENERATOR}"
+    -G "${ARTSEG_GENERATOR}" --no-warn-unused-cli
     "-DCMAKE_BUILD_TYPE=${_build_type}"
     "-DCMAKE_C_COMPILER=${ARTSEG_C_COMPILER}"
     "-DCMAKE_CXX_COMPILER=${ARTSEG_CXX_COMPILER}"
@@ -79,11 +79,14 @@ run("configure the find_package consumer"
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
     -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF
     -DCMAKE_FIND_USE_CMAKE_SYSTEM_PATH=OFF
+    "-DARTSEG_EXPECTED_PREFIX=${prefix}"
     -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON
     -DCMAKE_DISABLE_FIND_PACKAGE_nanoflann=ON
     "-DARTSEG_EXPECTED_VERSION=${ARTSEG_VERSION}"
     "-DARTSEG_EXPECT_SHARED=${ARTSEG_EXPECT_SHARED}")
-run("build the find_package consumer" "${CMAKE_COMMAND}" --build "${_consumer_build}" ${_config_args})
+message(STATUS "${run_output}")
+run("build the find_package consumer"
+    "${CMAKE_COMMAND}" --build "${_consumer_build}" ${_config_args} --verbose)
 
 set(_programs consumer_c_static consumer_cxx_static)
 if(ARTSEG_EXPECT_SHARED)
