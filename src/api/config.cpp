@@ -41,11 +41,6 @@ class Checker {
       fail("%s (%g) must be less than %s (%g)", small_field, small, large_field, large);
     }
   }
-  void in_range(const char* field, double value, double min_value, double max_value) {
-    if (!failed_ && !(std::isfinite(value) && value >= min_value && value <= max_value)) {
-      fail("%s must be in [%g, %g] (got %g)", field, min_value, max_value, value);
-    }
-  }
   bool failed() const { return failed_; }
 
  private:
