@@ -21,20 +21,6 @@ constexpr uint32_t kMaxImageSide = 16384;
 
 size_t align_up(size_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
 
-bool camera_valid(const artseg_camera_t& c) {
-  if (c.width == 0 || c.height == 0 || c.width > kMaxImageSide || c.height > kMaxImageSide) return false;
-  if (!(std::isfinite(c.depth_unit_m) && c.depth_unit_m > 0.0 && c.depth_unit_m < 1.0)) return false;
-  artseg::geometry::PinholeCamera p;
-  p.width = static_cast<int>(c.width);
-  p.height = static_cast<int>(c.height);
-  p.fx = c.fx;
-  p.fy = c.fy;
-  p.cx = c.cx;
-  p.cy = c.cy;
-  for (int k = 0; k < 5; ++k) p.distortion[static_cast<size_t>(k)] = c.distortion[k];
-  return p.is_valid();
-}
-
 artseg::geometry::PinholeCamera to_camera(const artseg_camera_t& c) {
   artseg::geometry::PinholeCamera p;
   p.width = static_cast<int>(c.width);
@@ -45,6 +31,12 @@ artseg::geometry::PinholeCamera to_camera(const artseg_camera_t& c) {
   p.cy = c.cy;
   for (int k = 0; k < 5; ++k) p.distortion[static_cast<size_t>(k)] = c.distortion[k];
   return p;
+}
+
+bool camera_valid(const artseg_camera_t& c) {
+  if (c.width == 0 || c.height == 0 || c.width > kMaxImageSide || c.height > kMaxImageSide) return false;
+  if (!(std::isfinite(c.depth_unit_m) && c.depth_unit_m > 0.0 && c.depth_unit_m < 1.0)) return false;
+  return to_camera(c).is_valid();
 }
 
 // Validates config (NULL = defaults) and camera; fills the settings.

@@ -11,18 +11,6 @@ using artseg::test::MiniScene;
 
 namespace {
 
-artseg_camera_t c_camera(const artseg::geometry::PinholeCamera& p) {
-  artseg_camera_t c{};
-  c.width = static_cast<uint32_t>(p.width);
-  c.height = static_cast<uint32_t>(p.height);
-  c.fx = p.fx;
-  c.fy = p.fy;
-  c.cx = p.cx;
-  c.cy = p.cy;
-  c.depth_unit_m = 0.001;
-  return c;
-}
-
 double angle_deg(const double* a, const Vec3& b) {
   const Vec3 va(a[0], a[1], a[2]);
   return std::acos(std::min(1.0, std::abs(va.normalized().dot(b.normalized())))) * 180.0 / M_PI;
@@ -47,7 +35,7 @@ struct Run {
 
 Run run(const MiniScene& scene, const std::vector<double>& states) {
   Run out;
-  const artseg_camera_t camera = c_camera(scene.camera);
+  const artseg_camera_t camera = artseg::test::to_c_camera(scene.camera);
   artseg_estimator* estimator = nullptr;
   REQUIRE(artseg_create(nullptr, &camera, nullptr, 0, &estimator) == ARTSEG_OK);
   std::vector<uint16_t> depth;

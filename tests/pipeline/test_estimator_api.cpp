@@ -10,18 +10,7 @@
 
 namespace {
 
-artseg_camera_t small_camera() {
-  const artseg::geometry::PinholeCamera p = artseg::test::mini_camera();
-  artseg_camera_t c{};
-  c.width = static_cast<uint32_t>(p.width);
-  c.height = static_cast<uint32_t>(p.height);
-  c.fx = p.fx;
-  c.fy = p.fy;
-  c.cx = p.cx;
-  c.cy = p.cy;
-  c.depth_unit_m = 0.001;
-  return c;
-}
+artseg_camera_t small_camera() { return artseg::test::to_c_camera(artseg::test::mini_camera()); }
 
 struct Handle {
   artseg_estimator* e = nullptr;

@@ -48,14 +48,7 @@ TEST_CASE("memory_required for the default Kinect v2 config is at most 24 MB") {
 
 TEST_CASE("a caller-buffer estimator allocates nothing over a long stream with estimates") {
   const artseg::test::MiniScene scene = artseg::test::cabinet_door();
-  artseg_camera_t camera{};
-  camera.width = static_cast<uint32_t>(scene.camera.width);
-  camera.height = static_cast<uint32_t>(scene.camera.height);
-  camera.fx = scene.camera.fx;
-  camera.fy = scene.camera.fy;
-  camera.cx = scene.camera.cx;
-  camera.cy = scene.camera.cy;
-  camera.depth_unit_m = 0.001;
+  const artseg_camera_t camera = artseg::test::to_c_camera(scene.camera);
   const size_t bytes = artseg_memory_required(nullptr, &camera);
   std::vector<unsigned char> buffer(bytes);
   // Pre-render the frames (the renderer allocates; the estimator must not).

@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "artseg/artseg.h"
 #include "geometry/camera.hpp"
 #include "geometry/joint.hpp"
 
@@ -83,6 +84,19 @@ struct MiniScene {
     return uvc;
   }
 };
+
+// The C API's camera for a pinhole camera with millimetre depth.
+inline artseg_camera_t to_c_camera(const geometry::PinholeCamera& p) {
+  artseg_camera_t c{};
+  c.width = static_cast<uint32_t>(p.width);
+  c.height = static_cast<uint32_t>(p.height);
+  c.fx = p.fx;
+  c.fy = p.fy;
+  c.cx = p.cx;
+  c.cy = p.cy;
+  c.depth_unit_m = 0.001;
+  return c;
+}
 
 inline geometry::PinholeCamera mini_camera() {
   geometry::PinholeCamera c;
