@@ -46,7 +46,8 @@ class Arena {
     used_ = end;
     if (used_ > high_water_) high_water_ = used_;
     if (measuring()) return Span<T>(nullptr, count);
-    T* data = reinterpret_cast<T*>(base_ + start);
+    // start is a multiple of alignof(T): the cast through void* is exact.
+    T* data = static_cast<T*>(static_cast<void*>(base_ + start));
     for (size_t i = 0; i < count; ++i) new (data + i) T;
     return Span<T>(data, count);
   }

@@ -46,7 +46,7 @@ TEST_CASE("the static threshold is the authors' 20 mm, growing with the noise mo
 TEST_CASE("dilate_mask equals the brute-force box dilation") {
   std::mt19937_64 rng(4);
   std::vector<uint8_t> mask(kW * kH, 0);
-  for (int k = 0; k < 25; ++k) mask[rng() % mask.size()] = 255;
+  for (int k = 0; k < 25; ++k) mask[static_cast<size_t>(rng() % mask.size())] = 255;
   for (int radius : {0, 1, 4}) {
     std::vector<uint8_t> temp(mask.size()), out(mask.size());
     dilate_mask(MaskView{mask.data(), kW, kH, kW}, radius, Span<uint8_t>(temp.data(), temp.size()),
