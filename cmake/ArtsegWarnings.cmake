@@ -5,7 +5,11 @@ function(artseg_set_warnings target)
     target_compile_options(${target} PRIVATE
       -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow
       -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wnull-dereference
-      $<$<BOOL:${ARTSEG_WARNINGS_AS_ERRORS}>:-Werror>)
+      $<$<BOOL:${ARTSEG_WARNINGS_AS_ERRORS}>:-Werror>
+      # No fused multiply-add contraction: x86-64 (no FMA in the baseline ISA)
+      # and ARM then round every operation alike, so a cross-built estimator
+      # gives the same numbers as the desktop one.
+      -ffp-contract=off)
   endif()
 endfunction()
 
