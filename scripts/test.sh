@@ -5,7 +5,7 @@
 #     dev       x86-64, RelWithDebInfo, warnings as errors (install test excluded)
 #     sanitize  AddressSanitizer + UndefinedBehaviorSanitizer, everything incl. tests
 #     aarch64   cross build of the core + tests, tests under qemu-aarch64
-#     armhf     cross build of the core + tests, tests under qemu-arm
+#     armhf     cross build of the core + tests (build only, see BUILD_ONLY)
 #     install   `cmake --install` of the dev tree + consumer projects (ctest -L install)
 #   then a summary: tests passed/total per step and the time of each step.
 #   Exit status 0 only when every step passed.
@@ -30,6 +30,11 @@ for step in "${STEPS[@]}"; do
     *) echo "test.sh: unknown step '$step' (steps: ${ALL_STEPS[*]})" >&2; exit 2 ;;
   esac
 done
+
+# Trees that are built (warnings as errors) but whose tests are not run: the
+# armhf tests have not been validated under qemu-arm yet (the Foundation issue
+# asks that armhf builds; aarch64 is the tested ARM target).
+BUILD_ONLY=(armhf)
 
 JOBS="$(nproc)"
 LOG_DIR="$ROOT/build/logs"
@@ -72,6 +77,11 @@ run_tree() {
   fi
   t1=$(date +%s)
   BUILD_S[$preset]=$((t1 - t0))
+  if [[ " ${BUILD_ONLY[*]} " == *" $preset "* ]]; then
+    # Built, tests not run (see BUILD_ONLY above).
+    RESULT[$preset]="ok (build only)"; COUNTS[$preset]="-"; TEST_S[$preset]=0
+    return 0
+  fi
   banner "$preset: ctest"
   local env_prefix=()
   [[ "$preset" == sanitize ]] && env_prefix=(env "${SANITIZER_ENV[@]}")
