@@ -189,9 +189,15 @@ typedef struct artseg_config_t {
   double cluster_tolerance_m;
   uint32_t cluster_min_points;
   double cluster_attach_m;
-  /* Refinement (Eqs. 8-10): rounds (2), lambda (0.01), gate m 0.04 -> 0.01 over
-   * refine_iterations (10), at most refine_max_points segmented points per round
-   * (evenly thinned), Cauchy scale of the hand term m (0.05). */
+  /* Refinement (Eqs. 8-10): rounds (2), lambda (0: see below), gate m 0.04 -> 0.01
+   * over refine_iterations (10), at most refine_max_points segmented points per
+   * round (evenly thinned), Cauchy scale of the hand term m (0.05).
+   * lambda weighs the hand soft constraint (Eq. 10). The paper's 0.01 helps a
+   * flat, featureless part when the 3D keypoints are rigid with the part; from
+   * a real detector they are not (fingers hidden behind the handle take the
+   * part's depth, the wrist the arm's), and on the scene catalog 0.01 made the
+   * axis direction worse (median 5.2 deg against 0.4 deg with 0), so it is off
+   * by default. */
   uint32_t refine_rounds;
   double refine_lambda;
   double refine_gate_start_m;

@@ -104,7 +104,7 @@ extern "C" void artseg_config_default(artseg_config_t* config) {
   config->cluster_min_points = 30;
   config->cluster_attach_m = 0.10;  // authors
   config->refine_rounds = 2;  // paper SII-A
-  config->refine_lambda = 0.01;  // paper, Eq. 10
+  config->refine_lambda = 0.0;  // paper: 0.01 (Eq. 10); off, see artseg.h
   config->refine_gate_start_m = 0.04;  // authors
   config->refine_gate_end_m = 0.01;
   config->refine_iterations = 10;

@@ -247,14 +247,29 @@ artseg_status Estimator::push_frame(const uint16_t* depth, size_t stride_px, con
 }
 
 size_t Estimator::segment_pass(const segment::CandidateSettings& candidates, const align::JointEstimate& joint,
-                               Span<const cloud::FrameCloud* const> clouds, const Eigen::Vector3f& hand_ref_m) {
+                               Span<const cloud::FrameCloud* const> clouds) {
   const size_t n = background_cloud_.count;
   const double min_state = joint.joint.type == geometry::JointType::kPrismatic ? settings_.segment_min_state_m
                                                                               : settings_.segment_min_state_rad;
-  segment::find_candidates(clouds, joint, candidates, min_state, part_flags_.first(n));
-  return segment::select_attached_clusters(background_cloud_, hand_ref_m, settings_.clusters,
-                                           segment::ClusterScratch{cluster_of_, cluster_queue_},
-                                           part_flags_.first(n));
+  // What each used frame saw (for the visibility test of the candidates), and
+  // its hand moved back to the reference (the part is attached to the hand).
+  std::array<segment::FrameImage, align::kMaxAlignFrames> images{};
+  std::array<Eigen::Vector3f, align::kMaxAlignFrames> hands_ref_m{};
+  size_t hand_count = 0;
+  for (int f = 1; f < joint.frame_count; ++f) {
+    const Slot& slot = slots_[static_cast<size_t>(solution_.align_slot[static_cast<size_t>(f)])];
+    images[static_cast<size_t>(f)].depth = view_of(slot.depth.data(), static_cast<size_t>(camera_.width));
+    if (slot.has_person_mask) images[static_cast<size_t>(f)].person_bits = slot.person_bits;
+    if (slot.hand.detected) {
+      hands_ref_m[hand_count++] = joint.motion_b_from_a(f, 0).apply(slot.hand.centroid_m).cast<float>();
+    }
+  }
+  const segment::Visibility visibility{&camera_, Span<const segment::FrameImage>(
+                                                     images.data(), static_cast<size_t>(joint.frame_count))};
+  segment::find_candidates(clouds, joint, candidates, min_state, part_flags_.first(n), visibility);
+  return segment::select_attached_clusters(
+      background_cloud_, Span<const Eigen::Vector3f>(hands_ref_m.data(), hand_count), settings_.clusters,
+      segment::ClusterScratch{cluster_of_, cluster_queue_}, part_flags_.first(n));
 }
 
 artseg_status Estimator::estimate(artseg_result_t& result) {
@@ -382,13 +397,9 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   if (report.pair_count == 0) return ARTSEG_ERR_NOT_CONVERGED;
 
   // Stage 5: segmentation, then stage 6: two refinement rounds.
-  const auto hand_in_reference = [&](const align::JointEstimate& e) -> Eigen::Vector3f {
-    const geometry::RigidMotion back = e.motion_b_from_a(1, 0);
-    return back.apply(frames[1].hand_m.cast<double>()).cast<float>();
-  };
   const Span<const cloud::FrameCloud* const> cloud_span(clouds.data(), static_cast<size_t>(frame_count));
   stage_start = clock_.now();
-  size_t segmented = segment_pass(settings_.candidates_first, joint, cloud_span, hand_in_reference(joint));
+  size_t segmented = segment_pass(settings_.candidates_first, joint, cloud_span);
   result.timing.segmentation_ms += elapsed_ms(clock_, stage_start);
   std::array<refine::FrameHand, align::kMaxAlignFrames> hands{};
   for (int f = 1; f < frame_count; ++f) {
@@ -422,7 +433,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     }
     result.timing.refinement_ms += elapsed_ms(clock_, stage_start);
     stage_start = clock_.now();
-    segmented = segment_pass(settings_.candidates, joint, cloud_span, hand_in_reference(joint));
+    segmented = segment_pass(settings_.candidates, joint, cloud_span);
     result.timing.segmentation_ms += elapsed_ms(clock_, stage_start);
   }
   if (segmented == 0) return ARTSEG_ERR_NO_SEGMENTATION;
@@ -447,7 +458,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   solution_.joint = joint;
   solution_.part_box = segment::part_bounds(background_cloud_, part_flags_.first(background_cloud_.count),
                                             static_cast<float>(settings_.candidates.tau_m));
-  fill_states(joint, 1);
+  fill_states(joint);
   double low = 0.0, high = 0.0;
   for (size_t k = 0; k < record_count_; ++k) {
     if (!records_[k].state_valid) continue;
@@ -459,11 +470,8 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   return ARTSEG_OK;
 }
 
-void Estimator::fill_states(const align::JointEstimate& joint, int anchor_align_frame) {
-  // Buffered frames: their aligned state. Others: the anchor's state plus the
-  // state that maps their hand onto the anchor's hand under the final joint.
-  const Slot& anchor = slots_[static_cast<size_t>(solution_.align_slot[static_cast<size_t>(anchor_align_frame)])];
-  const double anchor_state = joint.states_m_or_rad[static_cast<size_t>(anchor_align_frame)];
+void Estimator::fill_states(const align::JointEstimate& joint) {
+  // Buffered frames: their aligned state.
   for (size_t k = 0; k < record_count_; ++k) {
     FrameRecord& record = records_[k];
     record.state_valid = false;
@@ -474,23 +482,42 @@ void Estimator::fill_states(const align::JointEstimate& joint, int anchor_align_
         record.state_valid = true;
       }
     }
-    if (record.state_valid || !record.hand_detected) continue;
-    const Vec3 pair[2] = {anchor.hand.centroid_m, record.hand_m.cast<double>()};
-    double states[2] = {0.0, 0.0};
-    fit::initial_states(pair, 2, joint.joint, states);
-    record.state = anchor_state + states[1];
-    record.state_valid = true;
   }
-  // Frames without a hand: the state of the nearest earlier record that has one.
-  double last = 0.0;
-  for (size_t k = 0; k < record_count_; ++k) {
-    if (records_[k].state_valid) {
-      last = records_[k].state;
-    } else {
-      records_[k].state = last;
-      records_[k].state_valid = true;
+  // Outside the buffered span (none after the newest frame, which is always
+  // buffered, unless its hand was lost): the nearest buffered state plus the
+  // state that maps the nearest buffered hand onto the frame's hand.
+  const auto from_hand = [&](const FrameRecord& anchor, FrameRecord& record) {
+    record.state = anchor.state;
+    if (anchor.hand_detected && record.hand_detected) {
+      const Vec3 pair[2] = {anchor.hand_m.cast<double>(), record.hand_m.cast<double>()};
+      double states[2] = {0.0, 0.0};
+      fit::initial_states(pair, 2, joint.joint, states);
+      record.state += states[1];
     }
+    record.state_valid = true;
+  };
+  // Between two buffered frames: interpolated in time. The hand alone is a
+  // poor measure of the state (keypoints hidden behind the handle take the
+  // part's depth, the wrist the arm's), the motion between buffered frames is smooth.
+  size_t previous = record_count_;  // the last buffered record seen
+  for (size_t k = 0; k < record_count_; ++k) {
+    if (!records_[k].state_valid) continue;
+    if (previous == record_count_) {
+      for (size_t i = 0; i < k; ++i) from_hand(records_[k], records_[i]);
+    } else {
+      const FrameRecord& a = records_[previous];
+      const FrameRecord& b = records_[k];
+      const auto span = static_cast<double>(b.frame_index - a.frame_index);
+      for (size_t i = previous + 1; i < k; ++i) {
+        const double t = static_cast<double>(records_[i].frame_index - a.frame_index) / span;
+        records_[i].state = (1.0 - t) * a.state + t * b.state;
+        records_[i].state_valid = true;
+      }
+    }
+    previous = k;
   }
+  if (previous == record_count_) return;  // nothing buffered: cannot happen after a solution
+  for (size_t i = previous + 1; i < record_count_; ++i) from_hand(records_[previous], records_[i]);
 }
 
 artseg_status Estimator::frame_state(size_t frame_index, double& state) const {

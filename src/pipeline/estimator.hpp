@@ -91,8 +91,8 @@ class Estimator {
   const FrameRecord* find_record(int64_t frame_index) const;
   artseg_status run_pipeline(artseg_result_t& result);
   size_t segment_pass(const segment::CandidateSettings& candidates, const align::JointEstimate& joint,
-                      Span<const cloud::FrameCloud* const> clouds, const Eigen::Vector3f& hand_ref_m);
-  void fill_states(const align::JointEstimate& joint, int anchor_align_frame);
+                      Span<const cloud::FrameCloud* const> clouds);
+  void fill_states(const align::JointEstimate& joint);
 
   EstimatorSettings settings_;
   geometry::PinholeCamera camera_;

@@ -4,7 +4,7 @@
 
 namespace artseg::segment {
 
-size_t select_attached_clusters(const cloud::FrameCloud& reference, const Eigen::Vector3f& hand_ref_m,
+size_t select_attached_clusters(const cloud::FrameCloud& reference, Span<const Eigen::Vector3f> hands_ref_m,
                                 const ClusterSettings& settings, ClusterScratch scratch,
                                 Span<uint8_t> flags) {
   const size_t n = reference.count;
@@ -25,7 +25,9 @@ size_t select_attached_clusters(const cloud::FrameCloud& reference, const Eigen:
     while (head < tail) {
       const uint32_t current = scratch.queue[head++];
       const Eigen::Vector3f& p = reference.positions_m[current];
-      attached = attached || (p - hand_ref_m).squaredNorm() <= attach2;
+      for (size_t h = 0; h < hands_ref_m.size() && !attached; ++h) {
+        attached = (p - hands_ref_m[h]).squaredNorm() <= attach2;
+      }
       reference.tree.radius_search(p, tolerance, [&](uint32_t other, float) {
         if (flags[other] != 0 && scratch.cluster_of[other] < 0) {
           scratch.cluster_of[other] = id;

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <utility>
 #include <vector>
 
 #include "segment/candidates.hpp"
@@ -76,7 +77,7 @@ Frames make_frames(const std::vector<SurfacePoint>& scene, const Joint& joint,
 
 }  // namespace
 
-TEST_CASE("candidates: the drawer's visible faces and the ambiguous floor, not the wall") {
+TEST_CASE("candidates: the drawer's visible faces, not the wall nor the floor along the pull") {
   const std::vector<SurfacePoint> scene = drawer_scene();
   const Joint joint = Joint::prismatic(Vec3(0, 0, -1));
   const std::vector<double> states = {0.0, 0.05, 0.1, 0.15, 0.2};
@@ -107,7 +108,58 @@ TEST_CASE("candidates: the drawer's visible faces and the ambiguous floor, not t
   CHECK(part_front_total == 19 * 9);
   CHECK(part_front == part_front_total);  // every front point (faces the camera)
   CHECK(wall == 0);
-  CHECK(floor > 0);  // sliding along itself: ambiguous, left to region selection
+  // The floor slides along itself; where a moved floor point lands the frame
+  // shows the unchanged (static) floor, which says nothing about motion.
+  CHECK(floor == 0);
+}
+
+TEST_CASE("candidates: a frame votes only where it saw the moved point") {
+  const std::vector<SurfacePoint> scene = drawer_scene();
+  const Joint joint = Joint::prismatic(Vec3(0, 0, -1));
+  const std::vector<double> states = {0.0, 0.05, 0.1, 0.15, 0.2};
+  Frames frames = make_frames(scene, joint, states);
+  JointEstimate estimate;
+  estimate.joint = joint;
+  estimate.frame_count = 5;
+  for (size_t k = 0; k < 5; ++k) estimate.states_m_or_rad[k] = states[k];
+  const Span<const artseg::cloud::FrameCloud* const> clouds(frames.views.data(), frames.views.size());
+  std::vector<uint8_t> without(scene.size());
+  const size_t reference_count =
+      find_candidates(clouds, estimate, CandidateSettings{}, 0.01, Span<uint8_t>(without.data(), without.size()));
+  REQUIRE(reference_count > 0);
+
+  artseg::geometry::PinholeCamera camera;
+  camera.width = 64;
+  camera.height = 48;
+  camera.fx = camera.fy = 40.0;
+  camera.cx = 32.0;
+  camera.cy = 24.0;
+  const auto pixels = static_cast<size_t>(camera.width * camera.height);
+  const auto run = [&](uint16_t depth_mm, bool person) {
+    std::vector<uint16_t> depth(pixels, depth_mm);
+    std::vector<uint8_t> bits((pixels + 7) / 8, person ? 0xff : 0x00);
+    std::vector<FrameImage> images(5);
+    for (FrameImage& image : images) {
+      image.depth = artseg::cloud::DepthView{depth.data(), camera.width, camera.height,
+                                             static_cast<size_t>(camera.width), 0.001};
+      image.person_bits = Span<const uint8_t>(bits.data(), bits.size());
+    }
+    std::vector<uint8_t> flags(scene.size());
+    const size_t count = find_candidates(clouds, estimate, CandidateSettings{}, 0.01,
+                                         Span<uint8_t>(flags.data(), flags.size()),
+                                         Visibility{&camera, Span<const FrameImage>(images.data(), images.size())});
+    return std::make_pair(count, flags);
+  };
+  // Everything seen behind the moved points: every frame votes as before.
+  const auto behind = run(5000, false);
+  CHECK(behind.first == reference_count);
+  CHECK(behind.second == without);
+  // Something 1 m from the camera in front of everything: no frame saw them.
+  CHECK(run(1000, false).first == 0);
+  // The person covers the image: no frame votes either.
+  CHECK(run(5000, true).first == 0);
+  // No depth measured anywhere: nothing seen.
+  CHECK(run(0, false).first == 0);
 }
 
 TEST_CASE("clusters attached to the hand survive; the floor and small specks do not") {
@@ -135,7 +187,7 @@ TEST_CASE("clusters attached to the hand survive; the floor and small specks do 
   std::vector<uint32_t> queue(scene.size());
   const Vec3f hand(0.0f, 0.0f, 1.78f);  // at the drawer front, reference frame
   const size_t kept = select_attached_clusters(
-      frames.clouds[0].cloud, hand, ClusterSettings{},
+      frames.clouds[0].cloud, Span<const Vec3f>(&hand, 1), ClusterSettings{},
       ClusterScratch{Span<int32_t>(cluster_of.data(), cluster_of.size()),
                      Span<uint32_t>(queue.data(), queue.size())},
       Span<uint8_t>(flags.data(), flags.size()));
@@ -147,7 +199,8 @@ TEST_CASE("clusters attached to the hand survive; the floor and small specks do 
   std::vector<uint8_t> again(scene.size());
   find_candidates(Span<const artseg::cloud::FrameCloud* const>(frames.views.data(), frames.views.size()),
                   estimate, CandidateSettings{}, 0.01, Span<uint8_t>(again.data(), again.size()));
-  CHECK(select_attached_clusters(frames.clouds[0].cloud, Vec3f(3, 3, 3), ClusterSettings{},
+  const Vec3f far_hand(3, 3, 3);
+  CHECK(select_attached_clusters(frames.clouds[0].cloud, Span<const Vec3f>(&far_hand, 1), ClusterSettings{},
                                  ClusterScratch{Span<int32_t>(cluster_of.data(), cluster_of.size()),
                                                 Span<uint32_t>(queue.data(), queue.size())},
                                  Span<uint8_t>(again.data(), again.size())) == 0);
