@@ -1,1 +1,7 @@
-target_sources(artseg_port PRIVATE posix_clock.cpp run_estimate.cpp)
+target_sources(artseg_port PRIVATE
+  posix_clock.cpp
+  run_estimate.cpp
+  part_geometry.cpp
+  part_ply.cpp
+  overlay.cpp
+  write_estimate.cpp)

@@ -37,6 +37,20 @@ io::EstimateResult failure(artseg_status status, const std::string& detail) {
   return r;
 }
 
+std::optional<std::array<double, 2>> keypoint_centroid_px(const io::HandKeypoints* hand, double min_confidence) {
+  if (hand == nullptr) return std::nullopt;
+  double sum_u = 0.0, sum_v = 0.0;
+  int count = 0;
+  for (size_t k = 0; k < hand->uvc.size(); k += 3) {
+    if (!(hand->uvc[k + 2] > 0.0f) || hand->uvc[k + 2] < min_confidence) continue;
+    sum_u += hand->uvc[k];
+    sum_v += hand->uvc[k + 1];
+    ++count;
+  }
+  if (count == 0) return std::nullopt;
+  return std::array<double, 2>{sum_u / count, sum_v / count};
+}
+
 void report(const EstimateOptions& options, const char* stage, size_t done, size_t total) {
   if (options.progress) options.progress(stage, done, total);
 }
@@ -57,7 +71,7 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
   EstimatorPtr estimator(raw);
   artseg_set_clock(estimator.get(), &monotonic_seconds, nullptr);
 
-  report(options, "reading background", 0, 1);
+  report(options, "reading background", 1, 1);
   const io::DepthImage background = io::read_background_depth(dir, manifest);
   artseg_status status =
       artseg_set_background(estimator.get(), background.counts.data(), static_cast<size_t>(background.width));
@@ -66,10 +80,12 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
     return run;
   }
   const size_t frame_count = manifest.frame_indices.size();
+  run.hand_track_px.reserve(frame_count);
   for (size_t k = 0; k < frame_count; ++k) {
-    report(options, "pushing frames", k, frame_count);
     const io::Frame frame = io::read_frame(dir, manifest, manifest.frame_indices[k]);
+    report(options, "reading frames", k + 1, frame_count);
     const io::HandKeypoints* hand = io::choose_hand(frame, manifest.hand);
+    run.hand_track_px.push_back(keypoint_centroid_px(hand, options.config.keypoint_min_confidence));
     const bool with_mask = options.use_person_masks && frame.person_mask.has_value();
     status = artseg_push_frame(estimator.get(), frame.depth.counts.data(), static_cast<size_t>(frame.depth.width),
                                hand != nullptr ? hand->uvc.data() : nullptr,
@@ -81,7 +97,7 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
       return run;
     }
   }
-  report(options, "estimating", 0, 1);
+  report(options, "estimating", 1, 1);
   status = artseg_estimate(estimator.get(), &run.c_result);
   if (status != ARTSEG_OK) {
     run.result = failure(status, "");
@@ -111,7 +127,7 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
   if (options.compute_masks) {
     const auto w = static_cast<size_t>(camera.width);
     for (size_t k = 0; k < frame_count; ++k) {
-      report(options, "masks", k, frame_count);
+      report(options, "computing masks", k + 1, frame_count);
       io::MaskImage mask;
       mask.width = static_cast<int>(camera.width);
       mask.height = static_cast<int>(camera.height);

@@ -4,7 +4,9 @@
 // their masks.
 #pragma once
 
+#include <array>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "artseg/artseg.h"
@@ -16,7 +18,8 @@ struct EstimateOptions {
   artseg_config_t config{};        // artseg_config_default() unless changed
   bool use_person_masks = true;    // false: ignore the recording's person masks
   bool compute_masks = true;       // false: states only (no masks in the result)
-  // Progress: called with a stage name and (done, total) counts.
+  // Progress: called with a stage name and (done, total) counts: "reading
+  // background", "reading frames" (k of N read), "estimating", "computing masks".
   std::function<void(const char* stage, size_t done, size_t total)> progress;
   EstimateOptions() { artseg_config_default(&config); }
 };
@@ -25,6 +28,10 @@ struct EstimateRun {
   io::EstimateResult result;  // status "ok" or the failure's stable name + message
   artseg_result_t c_result{};  // the C API's result (valid when ok)
   double wall_ms = 0.0;        // reading + estimating + masks
+  // The hand track for pictures: per frame (index order) the centroid, in
+  // pixels, of the chosen hand's keypoints at or above the config's minimum
+  // confidence; nullopt where the hand was not detected.
+  std::vector<std::optional<std::array<double, 2>>> hand_track_px;
 };
 
 // IoError for unreadable or malformed recordings (before anything is

@@ -9,4 +9,6 @@ target_sources(artseg_port PRIVATE
   recording_reader.cpp
   recording_writer.cpp
   result.cpp
+  staged_output.cpp
+  ply_file.cpp
   trajectory_file.cpp)

@@ -9,6 +9,7 @@
 #include "io/json_fields.hpp"
 #include "io/png_image.hpp"
 #include "io/recording_paths.hpp"
+#include "io/staged_output.hpp"
 
 namespace artseg::io {
 namespace {
@@ -155,33 +156,28 @@ EstimateResult parse_result_json(const std::string& text, const std::string& sou
   return result;
 }
 
-void write_result(const std::string& dir, const EstimateResult& result) {
+void stage_result(const std::string& dir, const EstimateResult& result, StagedOutput& output) {
   const std::string json_path = join_path(dir, kResultFile);
   const std::string text = format_result_json(result, json_path);  // fails before any file changes
   make_directories(dir);
   remove_all_or_throw(json_path);  // from here on the folder reads as incomplete
   const std::string masks_dir = join_path(dir, kMasksFolder);
-  const std::string staging = temporary_name_for(masks_dir);
-  try {
-    if (!result.masks.empty()) {
-      make_directories(staging);
-      for (size_t k = 0; k < result.masks.size(); ++k) {
-        write_mask_png(join_path(staging, frame_stem(result.frame_indices[k]) + frame_file_suffix(FrameFileKind::kPart)),
-                       binarised(result.masks[k]));
-      }
+  if (result.masks.empty()) {
+    output.stage_removal(masks_dir);  // no stale masks of an earlier run
+  } else {
+    const std::string staging = output.stage_folder(masks_dir);
+    for (size_t k = 0; k < result.masks.size(); ++k) {
+      write_mask_png(join_path(staging, frame_stem(result.frame_indices[k]) + frame_file_suffix(FrameFileKind::kPart)),
+                     binarised(result.masks[k]));
     }
-    remove_all_or_throw(masks_dir);
-    if (!result.masks.empty()) {
-      std::error_code ec;
-      fs::rename(staging, masks_dir, ec);
-      if (ec) throw IoError(masks_dir, "cannot rename the finished masks into place: " + ec.message());
-    }
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(staging, ignored);
-    throw;
   }
-  write_file_atomic(json_path, text);
+  write_file_atomic(output.stage_file(json_path), text);  // staged last: renamed last
+}
+
+void write_result(const std::string& dir, const EstimateResult& result) {
+  StagedOutput output;
+  stage_result(dir, result, output);
+  output.commit();
 }
 
 EstimateResult read_result(const std::string& dir) {

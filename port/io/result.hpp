@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/recording.hpp"
+#include "io/staged_output.hpp"
 
 namespace artseg::io {
 
@@ -43,10 +44,13 @@ std::string format_result_json(const EstimateResult& result, const std::string& 
 // Parses result.json's text (masks are not read). IoError naming `source`.
 EstimateResult parse_result_json(const std::string& text, const std::string& source);
 
-// Writes <dir>/result.json and <dir>/masks/. The masks go to a temporary folder
-// that is renamed into place; result.json is written last (atomically), and any
-// previous result.json is removed first, so a folder without result.json is
-// incomplete and a folder with one is complete. IoError naming the path.
+// Stages <dir>/result.json and <dir>/masks/ in `output` (masks first, result.json
+// last, so commit() renames result.json last): a folder without result.json is
+// incomplete, a folder with one is complete. Any previous result.json is removed
+// at once; an earlier run's masks/ are replaced (or removed, for a result
+// without masks) at commit. IoError naming the path.
+void stage_result(const std::string& dir, const EstimateResult& result, StagedOutput& output);
+// stage_result + commit.
 void write_result(const std::string& dir, const EstimateResult& result);
 // Reads result.json and its masks. When result.json has no frame_indices, the
 // masks found in masks/ are read in index order (and frame_indices filled from

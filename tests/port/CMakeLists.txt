@@ -24,3 +24,11 @@ if(CMAKE_CROSSCOMPILING_EMULATOR)
   list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " _artseg_cli_emulator)
   target_compile_definitions(test_cli_fit_track PRIVATE ARTSEG_CLI_EMULATOR="${_artseg_cli_emulator}")
 endif()
+
+# `artseg estimate` on a recording rendered in the test from a catalog scene.
+artseg_add_test(test_cli_estimate test_cli_estimate.cpp)
+target_link_libraries(test_cli_estimate PRIVATE artseg_port artseg_render ArtsegOpenCV::imgcodecs)
+target_compile_definitions(test_cli_estimate PRIVATE
+  ARTSEG_CLI_PATH="$<TARGET_FILE:artseg_cli>"
+  ARTSEG_SCENE_DIR="${PROJECT_SOURCE_DIR}/fixtures/scenes")
+add_dependencies(test_cli_estimate artseg_cli)

@@ -6,53 +6,20 @@
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
-#include "io/atomic_file.hpp"
-#include "port_test_support.hpp"
+#include "cli_runner.hpp"
 
 using Catch::Matchers::Contains;
 using Json = nlohmann::json;
+using artseg::test::CliRun;
+using artseg::test::quoted;
+using artseg::test::run_cli;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-#ifdef ARTSEG_CLI_EMULATOR
-const std::string kCliPrefix = std::string(ARTSEG_CLI_EMULATOR) + " ";
-#else
-const std::string kCliPrefix;
-#endif
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-  Json json() const {
-    INFO("stdout: " << out << "\nstderr: " << err);
-    return Json::parse(out);  // throws (fails the test) if stdout is not one JSON value
-  }
-};
-
-std::string quoted(const std::string& text) { return "'" + text + "'"; }
-
 std::string track(const std::string& name) { return std::string(ARTSEG_TRACKS_DIR) + "/" + name; }
-
-CliRun run_cli(const std::string& arguments) {
-  artseg::test::ScratchDir scratch("cli");
-  const std::string out_path = scratch / "out.txt";
-  const std::string err_path = scratch / "err.txt";
-  const std::string command = kCliPrefix + quoted(ARTSEG_CLI_PATH) + " " + arguments + " > " + quoted(out_path) +
-                              " 2> " + quoted(err_path) + " < /dev/null";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  REQUIRE(status != -1);
-  REQUIRE(WIFEXITED(status));
-  run.exit_code = WEXITSTATUS(status);
-  run.out = artseg::io::read_file_text(out_path);
-  run.err = artseg::io::read_file_text(err_path);
-  return run;
-}
 
 std::array<double, 3> vec3(const Json& value) {
   REQUIRE(value.is_array());
