@@ -5,3 +5,5 @@ artseg_add_test(test_memory test_memory.cpp)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(test_memory PRIVATE -Wno-mismatched-new-delete)
 endif()
+# The estimator's joint against golden values from x86-64 (run on aarch64 under qemu).
+artseg_add_test(test_cross_agreement test_cross_agreement.cpp)

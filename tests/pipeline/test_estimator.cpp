@@ -16,16 +16,6 @@ double angle_deg(const double* a, const Vec3& b) {
   return std::acos(std::min(1.0, std::abs(va.normalized().dot(b.normalized())))) * 180.0 / M_PI;
 }
 
-// Smooth ease-in/ease-out opening from 0 to `last` over `frames` frames.
-std::vector<double> profile(double last, int frames) {
-  std::vector<double> states;
-  for (int k = 0; k < frames; ++k) {
-    const double t = static_cast<double>(k) / (frames - 1);
-    states.push_back(last * 0.5 * (1.0 - std::cos(M_PI * t)));
-  }
-  return states;
-}
-
 struct Run {
   artseg_status status = ARTSEG_ERR_INTERNAL;
   artseg_result_t result{};
@@ -81,7 +71,7 @@ Run run(const MiniScene& scene, const std::vector<double>& states) {
 
 TEST_CASE("end to end: a drawer set flush in a large flat face (the authors' failure case)") {
   const MiniScene scene = artseg::test::flush_drawer(Vec3(0.1, 0.0, -1.0));
-  const std::vector<double> states = profile(0.25, 14);
+  const std::vector<double> states = artseg::test::eased_profile(0.25, 14);
   const Run r = run(scene, states);
   REQUIRE(r.status == ARTSEG_OK);
   INFO("direction error " << angle_deg(r.result.axis_direction, scene.joint.direction) << " deg, IoU "
@@ -98,7 +88,7 @@ TEST_CASE("end to end: a drawer set flush in a large flat face (the authors' fai
 
 TEST_CASE("end to end: a cabinet door on a vertical hinge") {
   const MiniScene scene = artseg::test::cabinet_door();
-  const std::vector<double> states = profile(1.0, 14);
+  const std::vector<double> states = artseg::test::eased_profile(1.0, 14);
   const Run r = run(scene, states);
   REQUIRE(r.status == ARTSEG_OK);
   const Vec3 direction(r.result.axis_direction[0], r.result.axis_direction[1], r.result.axis_direction[2]);

@@ -85,6 +85,16 @@ struct MiniScene {
   }
 };
 
+// Smooth ease-in/ease-out opening from 0 to `last` over `frames` frames.
+inline std::vector<double> eased_profile(double last, int frames) {
+  std::vector<double> states;
+  for (int k = 0; k < frames; ++k) {
+    const double t = static_cast<double>(k) / (frames - 1);
+    states.push_back(last * 0.5 * (1.0 - std::cos(M_PI * t)));
+  }
+  return states;
+}
+
 // The C API's camera for a pinhole camera with millimetre depth.
 inline artseg_camera_t to_c_camera(const geometry::PinholeCamera& p) {
   artseg_camera_t c{};
