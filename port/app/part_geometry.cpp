@@ -5,18 +5,6 @@
 
 namespace artseg::app {
 
-geometry::PinholeCamera pinhole_camera(const io::CameraModel& model) {
-  geometry::PinholeCamera camera;
-  camera.width = model.width;
-  camera.height = model.height;
-  camera.fx = model.fx;
-  camera.fy = model.fy;
-  camera.cx = model.cx;
-  camera.cy = model.cy;
-  if (model.distortion) camera.distortion = *model.distortion;
-  return camera;
-}
-
 geometry::Joint joint_of(const io::EstimateResult& result) {
   const Vec3 direction(result.axis_direction[0], result.axis_direction[1], result.axis_direction[2]);
   if (result.type == "revolute") {

@@ -15,8 +15,6 @@
 
 namespace artseg::app {
 
-geometry::PinholeCamera pinhole_camera(const io::CameraModel& model);
-
 // The joint of an ok result (IoError-free: the result was validated when made).
 geometry::Joint joint_of(const io::EstimateResult& result);
 

@@ -9,6 +9,7 @@
 #include "app/part_ply.hpp"
 #include "io/atomic_file.hpp"
 #include "io/io_error.hpp"
+#include "io/pinhole_camera.hpp"
 #include "io/png_image.hpp"
 #include "io/ply_file.hpp"
 #include "io/recording_paths.hpp"
@@ -68,7 +69,7 @@ void stage_ply(const std::string& recording_dir, const io::RecordingManifest& ma
     if (count_on(r.masks[k]) > count_on(r.masks[best])) best = k;
   }
   const io::Frame frame = io::read_frame(recording_dir, manifest, r.frame_indices[best]);
-  const geometry::PinholeCamera camera = pinhole_camera(manifest.camera);
+  const geometry::PinholeCamera camera = io::pinhole_camera(manifest.camera);
   const geometry::Joint joint = joint_of(r);
   const PartPoints part = part_points_at_reference(camera, manifest.depth_unit_m, frame.depth, r.masks[best],
                                                    frame.color ? &*frame.color : nullptr, joint, r.states[best]);
@@ -82,7 +83,7 @@ void stage_ply(const std::string& recording_dir, const io::RecordingManifest& ma
 void stage_overlays(const std::string& recording_dir, const io::RecordingManifest& manifest, const EstimateRun& run,
                     const std::string& dir, io::StagedOutput& output, const OutputOptions& options) {
   const io::EstimateResult& r = run.result;
-  const geometry::PinholeCamera camera = pinhole_camera(manifest.camera);
+  const geometry::PinholeCamera camera = io::pinhole_camera(manifest.camera);
   const geometry::Joint joint = joint_of(r);
   const std::vector<size_t> positions = overlay_positions(r.frame_indices.size());
   io::make_directories(dir);

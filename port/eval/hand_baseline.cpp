@@ -8,30 +8,16 @@
 #include "cloud/image_view.hpp"
 #include "geometry/camera.hpp"
 #include "io/openpose_keypoints.hpp"
+#include "io/pinhole_camera.hpp"
 #include "io/recording_reader.hpp"
 #include "track/hand_track.hpp"
 
 namespace artseg::eval {
-namespace {
-
-geometry::PinholeCamera to_camera(const io::CameraModel& c) {
-  geometry::PinholeCamera camera;
-  camera.width = c.width;
-  camera.height = c.height;
-  camera.fx = c.fx;
-  camera.fy = c.fy;
-  camera.cx = c.cx;
-  camera.cy = c.cy;
-  if (c.distortion) camera.distortion = *c.distortion;
-  return camera;
-}
-
-}  // namespace
 
 io::EstimateResult run_hand_baseline(const std::string& dir, const HandBaselineOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const io::RecordingManifest manifest = io::read_manifest(dir);
-  const geometry::PinholeCamera camera = to_camera(manifest.camera);
+  const geometry::PinholeCamera camera = io::pinhole_camera(manifest.camera);
   const track::HandTrackSettings settings;
   const size_t frame_count = manifest.frame_indices.size();
 
