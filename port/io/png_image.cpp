@@ -82,32 +82,31 @@ void copy_rows(const cv::Mat& image, std::vector<T>& out) {
   }
 }
 
+// A 1-channel PNG of OpenCV depth cv_depth into an image whose pixel buffer
+// is the member `values`; IoError "<what> is <found>; <rule>" otherwise.
+template <typename Image, typename T>
+Image read_single_channel(const std::string& path, int cv_depth, const char* what, const char* rule,
+                          std::vector<T> Image::*values) {
+  const cv::Mat image = decode_png(path);
+  if (image.depth() != cv_depth || image.channels() != 1) {
+    throw IoError(path, std::string(what) + " is " + describe(image) + "; " + rule);
+  }
+  Image out;
+  out.width = image.cols;
+  out.height = image.rows;
+  copy_rows(image, out.*values);
+  return out;
+}
+
 }  // namespace
 
 DepthImage read_depth_png(const std::string& path) {
-  const cv::Mat image = decode_png(path);
-  if (image.depth() != CV_16U || image.channels() != 1) {
-    throw IoError(path, "depth image is " + describe(image) +
-                            "; a depth image must be 16-bit with 1 channel");
-  }
-  DepthImage depth;
-  depth.width = image.cols;
-  depth.height = image.rows;
-  copy_rows(image, depth.counts);
-  return depth;
+  return read_single_channel(path, CV_16U, "depth image", "a depth image must be 16-bit with 1 channel",
+                             &DepthImage::counts);
 }
 
 MaskImage read_mask_png(const std::string& path) {
-  const cv::Mat image = decode_png(path);
-  if (image.depth() != CV_8U || image.channels() != 1) {
-    throw IoError(path, "mask image is " + describe(image) +
-                            "; a mask must be 8-bit with 1 channel");
-  }
-  MaskImage mask;
-  mask.width = image.cols;
-  mask.height = image.rows;
-  copy_rows(image, mask.values);
-  return mask;
+  return read_single_channel(path, CV_8U, "mask image", "a mask must be 8-bit with 1 channel", &MaskImage::values);
 }
 
 ColorImage read_color_png(const std::string& path) {

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "cloud/frame_cloud.hpp"
+#include "support/test_camera.hpp"
 
 using artseg::Arena;
 using artseg::Span;
@@ -13,15 +14,7 @@ namespace {
 constexpr int kW = 160;
 constexpr int kH = 120;
 
-artseg::geometry::PinholeCamera camera() {
-  artseg::geometry::PinholeCamera c;
-  c.width = kW;
-  c.height = kH;
-  c.fx = c.fy = 140.0;
-  c.cx = 80.0;
-  c.cy = 60.0;
-  return c;
-}
+artseg::geometry::PinholeCamera camera() { return artseg::test::centred_camera(kW, kH, 140.0); }
 
 // A fronto-parallel wall at 2 m with a 10 cm-closer box in the middle
 // (the box pixels dynamic against the plain wall background).

@@ -7,6 +7,7 @@
 #include "cloud/labels.hpp"
 #include "cloud/normals.hpp"
 #include "cloud/ray_table.hpp"
+#include "support/test_camera.hpp"
 
 using artseg::Span;
 using namespace artseg::cloud;
@@ -16,15 +17,7 @@ namespace {
 constexpr int kW = 80;
 constexpr int kH = 60;
 
-artseg::geometry::PinholeCamera camera() {
-  artseg::geometry::PinholeCamera c;
-  c.width = kW;
-  c.height = kH;
-  c.fx = c.fy = 70.0;
-  c.cx = 40.0;
-  c.cy = 30.0;
-  return c;
-}
+artseg::geometry::PinholeCamera camera() { return artseg::test::centred_camera(kW, kH, 70.0); }
 
 struct Rays {
   std::vector<Vec2f> storage = std::vector<Vec2f>(kW * kH);

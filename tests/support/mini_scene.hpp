@@ -9,6 +9,7 @@
 #include "artseg/artseg.h"
 #include "geometry/camera.hpp"
 #include "geometry/joint.hpp"
+#include "support/test_camera.hpp"
 
 namespace artseg::test {
 
@@ -108,15 +109,7 @@ inline artseg_camera_t to_c_camera(const geometry::PinholeCamera& p) {
   return c;
 }
 
-inline geometry::PinholeCamera mini_camera() {
-  geometry::PinholeCamera c;
-  c.width = 192;
-  c.height = 144;
-  c.fx = c.fy = 170.0;
-  c.cx = 96.0;
-  c.cy = 72.0;
-  return c;
-}
+inline geometry::PinholeCamera mini_camera() { return centred_camera(192, 144, 170.0); }
 
 // A drawer set flush in a large flat cabinet face (the authors' failure case),
 // pulled along `pull` (toward the camera and a little sideways by default).

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "track/hand_track.hpp"
+#include "support/test_camera.hpp"
 
 using artseg::Vec3;
 using namespace artseg::track;
@@ -16,15 +17,7 @@ namespace {
 constexpr int kWidth = 64;
 constexpr int kHeight = 48;
 
-artseg::geometry::PinholeCamera small_camera() {
-  artseg::geometry::PinholeCamera camera;
-  camera.width = kWidth;
-  camera.height = kHeight;
-  camera.fx = camera.fy = 50.0;
-  camera.cx = 32.0;
-  camera.cy = 24.0;
-  return camera;
-}
+artseg::geometry::PinholeCamera small_camera() { return artseg::test::centred_camera(kWidth, kHeight, 50.0); }
 
 // A wall at 2.0 m with a hand-sized patch at 1.2 m over u in [20, 44), v in [14, 34).
 struct Scene {
