@@ -25,6 +25,10 @@ if(CMAKE_CROSSCOMPILING_EMULATOR)
   target_compile_definitions(test_cli_fit_track PRIVATE ARTSEG_CLI_EMULATOR="${_artseg_cli_emulator}")
 endif()
 
+# The PLY content, axis segment and overlay pictures on constructed inputs.
+artseg_add_test(test_estimate_outputs test_estimate_outputs.cpp)
+target_link_libraries(test_estimate_outputs PRIVATE artseg_port)
+
 # `artseg estimate` on a recording rendered in the test from a catalog scene.
 artseg_add_test(test_cli_estimate test_cli_estimate.cpp)
 target_link_libraries(test_cli_estimate PRIVATE artseg_port artseg_render ArtsegOpenCV::imgcodecs)
