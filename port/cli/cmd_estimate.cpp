@@ -128,9 +128,9 @@ CommandRun setup(CLI::App& app) {
       "the projected line; prismatic: an arrow from the part along the opening direction), the hand\n"
       "track in cyan with this frame's hand in green.");
   app.add_option("RECORDING", options->recording, "artseg-recording/1 folder")->required();
-  app.add_option("--out", options->out_dir, "output folder for result.json and masks/")->required();
-  app.add_option("--ply", options->ply_path, "also write the segmented part and the axis as a PLY file");
-  app.add_option("--overlay", options->overlay_dir, "also write pictures of a few frames into this folder");
+  app.add_option("--out", options->out_dir, "output folder for result.json and masks/")->required()->type_name("DIR");
+  app.add_option("--ply", options->ply_path, "also write the segmented part and the axis as a PLY file")->type_name("FILE");
+  app.add_option("--overlay", options->overlay_dir, "also write pictures of a few frames into this folder")->type_name("DIR");
   app.add_flag("--no-person-masks", options->no_person_masks, "ignore the recording's person masks");
   app.add_flag("--no-timing", options->no_timing, "leave timing_ms out (byte-identical reruns)");
   app.add_flag("--quiet", options->quiet, "no progress on stderr");
