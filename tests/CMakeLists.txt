@@ -25,6 +25,7 @@ add_subdirectory(segment)
 add_subdirectory(refine)
 add_subdirectory(buffer)
 add_subdirectory(pipeline)
+add_subdirectory(reliability)
 
 if(ARTSEG_BUILD_PORT)
   add_subdirectory(port)

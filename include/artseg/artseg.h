@@ -10,8 +10,24 @@
  *   - Every function returns an artseg_status (ARTSEG_OK = 0) unless stated.
  *   - No function throws, aborts or keeps a pointer it was given beyond the call,
  *     unless its comment says so.
- *   - Threading: functions that take no estimator are reentrant and may be
- *     called from any thread at once.
+ *   - Bad input gives a status, never a crash: NULL where a pointer is
+ *     required is ARTSEG_ERR_NULL_ARGUMENT; a size, stride or value out of its
+ *     documented range is ARTSEG_ERR_INVALID_ARGUMENT (or _INVALID_CONFIG,
+ *     _NON_FINITE_INPUT where stated). Buffers must really hold what their
+ *     size and stride say (that cannot be checked).
+ *   - Threading:
+ *       - functions that take no estimator (artseg_config_default,
+ *         artseg_config_validate, artseg_fit_track, artseg_memory_required,
+ *         artseg_status_string, artseg_status_name, artseg_version,
+ *         artseg_joint_type_name) are reentrant and may be called from any
+ *         thread at once; the library has no mutable global state;
+ *       - one estimator is used by one thread at a time (calls on the same
+ *         estimator from two threads need the caller's lock; the estimator
+ *         keeps no thread affinity, so it may move between threads);
+ *       - distinct estimators are independent: used from different threads
+ *         at once, each gives bitwise the results it gives alone;
+ *       - a clock set with artseg_set_clock is called on the thread that
+ *         calls into its estimator.
  */
 #ifndef ARTSEG_ARTSEG_H
 #define ARTSEG_ARTSEG_H
@@ -208,7 +224,8 @@ typedef struct artseg_config_t {
   /* A hand farther than this from the median of the last accepted hands is
    * taken as a detector jump and ignored in that frame, m. Default 0.3. */
   double hand_jump_gate_m;
-  /* Frames (with a detected hand) an estimate needs at least. Default 3. */
+  /* Frames (with a detected hand) an estimate needs at least. Default 3.
+   * Range 2..15 and at most max_frames. */
   uint32_t min_frames;
 } artseg_config_t;
 
@@ -300,7 +317,8 @@ typedef struct artseg_camera_t {
 } artseg_camera_t;
 
 /* Opaque. One estimator serves one manipulation; it is not thread-safe, but
- * different estimators may be used from different threads at once. */
+ * different estimators may be used from different threads at once (see
+ * Threading at the top of this header). */
 typedef struct artseg_estimator artseg_estimator;
 
 #define ARTSEG_HAND_KEYPOINTS 21
@@ -336,7 +354,10 @@ typedef struct artseg_result_t {
 
 /* Bytes an estimator needs for this config and camera (everything it will
  * ever use: no allocation happens after artseg_create). 0 when the config or
- * camera is invalid or NULL. */
+ * camera is invalid or NULL, or when the count does not fit size_t (a 32-bit
+ * size_t with a huge camera). The camera is valid with 1 <= width, height <=
+ * 16384, finite intrinsics, fx, fy > 0, finite distortion and
+ * 0 < depth_unit_m < 1. */
 ARTSEG_API size_t artseg_memory_required(const artseg_config_t* config,
                                          const artseg_camera_t* camera);
 
@@ -346,7 +367,7 @@ ARTSEG_API size_t artseg_memory_required(const artseg_config_t* config,
  * config NULL means the defaults. *estimator_out is set on ARTSEG_OK.
  * Errors: ARTSEG_ERR_NULL_ARGUMENT, ARTSEG_ERR_INVALID_CONFIG,
  * ARTSEG_ERR_INVALID_ARGUMENT (camera), ARTSEG_ERR_BUFFER_TOO_SMALL,
- * ARTSEG_ERR_OUT_OF_MEMORY. */
+ * ARTSEG_ERR_OUT_OF_MEMORY (also when the bytes needed do not fit size_t). */
 ARTSEG_API artseg_status artseg_create(const artseg_config_t* config, const artseg_camera_t* camera,
                                        void* buffer, size_t buffer_bytes,
                                        artseg_estimator** estimator_out);
@@ -362,16 +383,25 @@ ARTSEG_API artseg_status artseg_set_clock(artseg_estimator* estimator, double (*
 
 /* The scene before the manipulation, nobody in view, the part at state 0.
  * depth: height rows of stride_px >= width counts; copied, caller keeps it.
+ * Every stride argument of the estimator (stride_px, mask_stride, out_stride)
+ * is in elements, must be >= width, and the last row's offset in bytes must
+ * fit size_t: ARTSEG_ERR_INVALID_ARGUMENT otherwise (nothing is read).
  * Setting it again starts a new manipulation (frames are forgotten). */
 ARTSEG_API artseg_status artseg_set_background(artseg_estimator* estimator, const uint16_t* depth,
                                                size_t stride_px);
 
 /* One frame of the manipulation, in time order. keypoints: NULL (no
  * detection) or 63 floats, 21 x (u, v, confidence) in depth pixels, OpenPose
- * hand order. person_mask: NULL or height rows of mask_stride bytes, non-zero
- * = person. All inputs are copied. Returns ARTSEG_ERR_WRONG_CALL_ORDER before
- * a background. A frame whose hand is not detected is still counted (and gets
- * a state from its neighbours), but is not buffered. */
+ * hand order. A keypoint whose u, v or confidence is NaN or infinite, whose
+ * confidence is below keypoint_min_confidence (0 or negative included), or
+ * that lies outside the image, is "not detected" (no error: detectors emit
+ * such points); the hand needs hand_min_keypoints detected ones.
+ * person_mask: NULL or height rows of mask_stride bytes, non-zero = person
+ * (mask_stride is ignored when person_mask is NULL). timestamp_s is
+ * informational. All inputs are copied. Returns ARTSEG_ERR_WRONG_CALL_ORDER
+ * before a background, ARTSEG_ERR_INVALID_ARGUMENT for a bad stride; a
+ * refused frame is not counted. A frame whose hand is not detected is still
+ * counted (and gets a state from its neighbours), but is not buffered. */
 ARTSEG_API artseg_status artseg_push_frame(artseg_estimator* estimator, const uint16_t* depth,
                                            size_t stride_px, const float* keypoints,
                                            const uint8_t* person_mask, size_t mask_stride,
@@ -400,7 +430,8 @@ ARTSEG_API artseg_status artseg_frame_mask(artseg_estimator* estimator, size_t f
                                            uint8_t* mask_out, size_t mask_stride);
 
 /* The part mask of a frame handed in again (depth, optional person mask, and
- * its state from artseg_frame_state), for frames no longer buffered. */
+ * its state from artseg_frame_state), for frames no longer buffered.
+ * ARTSEG_ERR_NON_FINITE_INPUT for a NaN or infinite state. */
 ARTSEG_API artseg_status artseg_mask_from_depth(artseg_estimator* estimator, const uint16_t* depth,
                                                 size_t stride_px, const uint8_t* person_mask,
                                                 size_t mask_stride, double state,

@@ -41,6 +41,13 @@ class Checker {
       fail("%s (%g) must be less than %s (%g)", small_field, small, large_field, large);
     }
   }
+  // An estimate needs min_frames buffered frames, so it must be <= max_frames.
+  void at_most(const char* small_field, uint32_t small, const char* large_field, uint32_t large) {
+    if (!failed_ && small > large) {
+      fail("%s (%u) must be at most %s (%u)", small_field, static_cast<unsigned>(small), large_field,
+           static_cast<unsigned>(large));
+    }
+  }
   bool failed() const { return failed_; }
 
  private:
@@ -182,6 +189,7 @@ extern "C" artseg_status artseg_config_validate(const artseg_config_t* config, c
   check.in_range("type_revolute_cost_ratio", config->type_revolute_cost_ratio, 0.01, 10.0);
   check.positive("hand_jump_gate_m", config->hand_jump_gate_m, 100.0);
   check.count("min_frames", config->min_frames, 2, 15);
+  check.at_most("min_frames", config->min_frames, "max_frames", config->max_frames);
   check.positive("revolute_bow_scale_m", config->revolute_bow_scale_m, 10.0);
   check.in_range("revolute_min_log_odds", config->revolute_min_log_odds, 0.0, 100.0);
   return check.failed() ? ARTSEG_ERR_INVALID_CONFIG : ARTSEG_OK;

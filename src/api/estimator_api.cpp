@@ -1,6 +1,7 @@
 // The estimator's C boundary: argument checks, the one buffer, and no
 // exception ever crossing into C.
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <new>
 
@@ -54,10 +55,13 @@ artseg_status prepare(const artseg_config_t* config, const artseg_camera_t* came
   return ARTSEG_OK;
 }
 
+// [handle][estimator][arena], each aligned, plus slack to align the buffer's
+// start; 0 when that does not fit size_t (a 32-bit size_t and a huge camera).
 size_t total_bytes(const artseg::pipeline::EstimatorSettings& settings, const artseg_camera_t& camera) {
-  // [handle][estimator][arena], each aligned, plus slack to align the buffer's start.
-  return kAlign + align_up(sizeof(artseg_estimator)) + align_up(sizeof(Estimator)) +
-         align_up(Estimator::arena_bytes(settings, to_camera(camera)));
+  const size_t fixed = kAlign + align_up(sizeof(artseg_estimator)) + align_up(sizeof(Estimator));
+  const size_t arena = Estimator::arena_bytes(settings, to_camera(camera));
+  if (arena == 0 || arena > SIZE_MAX - fixed - kAlign) return 0;
+  return fixed + align_up(arena);
 }
 
 template <typename F>
@@ -92,6 +96,7 @@ extern "C" artseg_status artseg_create(const artseg_config_t* config, const arts
     const artseg_status status = prepare(config, camera, settings);
     if (status != ARTSEG_OK) return status;
     const size_t needed = total_bytes(settings, *camera);
+    if (needed == 0) return ARTSEG_ERR_OUT_OF_MEMORY;  // more than the address space
     unsigned char* owned = nullptr;
     if (buffer == nullptr) {
       owned = new (std::nothrow) unsigned char[needed];

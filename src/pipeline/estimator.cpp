@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include <Eigen/Eigenvalues>
@@ -63,12 +64,23 @@ void uncertainty(const solve::LmResult& lm, geometry::JointType type, int dim, a
   }
 }
 
+// True when height rows of stride elements (the last one width long) are a
+// valid image: stride >= width, and the last element's offset, in bytes,
+// fits size_t (a huge stride must not wrap the row offsets).
+bool rows_fit(size_t stride, size_t width, size_t height, size_t element_bytes) {
+  if (stride < width) return false;
+  const size_t max_elements = SIZE_MAX / element_bytes;
+  return height <= 1 || stride <= (max_elements - width) / (height - 1);
+}
+
 }  // namespace
 
 size_t Estimator::arena_bytes(const EstimatorSettings& settings, const geometry::PinholeCamera& camera) {
   Arena measuring;
   Estimator probe(settings, camera, 0.001, measuring);
-  return probe.arena_.high_water();
+  // Exhausted while measuring: the byte count overflowed size_t (a 32-bit
+  // size_t and a huge camera or config).
+  return probe.arena_.exhausted() ? 0 : probe.arena_.high_water();
 }
 
 Estimator::Estimator(const EstimatorSettings& settings, const geometry::PinholeCamera& camera,
@@ -127,7 +139,10 @@ cloud::DepthView Estimator::view_of(const uint16_t* depth, size_t stride_px) con
 }
 
 artseg_status Estimator::set_background(const uint16_t* depth, size_t stride_px) {
-  if (stride_px < static_cast<size_t>(camera_.width)) return ARTSEG_ERR_INVALID_ARGUMENT;
+  if (!rows_fit(stride_px, static_cast<size_t>(camera_.width), static_cast<size_t>(camera_.height),
+                sizeof(uint16_t))) {
+    return ARTSEG_ERR_INVALID_ARGUMENT;
+  }
   for (int v = 0; v < camera_.height; ++v) {
     std::memcpy(background_depth_.data() + static_cast<size_t>(v) * static_cast<size_t>(camera_.width),
                 depth + static_cast<size_t>(v) * stride_px, static_cast<size_t>(camera_.width) * sizeof(uint16_t));
@@ -210,7 +225,11 @@ artseg_status Estimator::push_frame(const uint16_t* depth, size_t stride_px, con
                                     const uint8_t* person_mask, size_t mask_stride, double /*timestamp_s*/) {
   if (!background_set_) return ARTSEG_ERR_WRONG_CALL_ORDER;
   const auto width = static_cast<size_t>(camera_.width);
-  if (stride_px < width || (person_mask != nullptr && mask_stride < width)) return ARTSEG_ERR_INVALID_ARGUMENT;
+  const auto height = static_cast<size_t>(camera_.height);
+  if (!rows_fit(stride_px, width, height, sizeof(uint16_t)) ||
+      (person_mask != nullptr && !rows_fit(mask_stride, width, height, 1))) {
+    return ARTSEG_ERR_INVALID_ARGUMENT;
+  }
   const double start = clock_.now();
   const cloud::DepthView view = view_of(depth, stride_px);
   const cloud::MaskView person{person_mask, camera_.width, camera_.height, mask_stride};
@@ -504,7 +523,8 @@ artseg_status Estimator::frame_state(size_t frame_index, double& state) const {
 
 artseg_status Estimator::frame_mask(size_t frame_index, uint8_t* mask_out, size_t mask_stride) {
   if (!solution_.valid) return ARTSEG_ERR_WRONG_CALL_ORDER;
-  if (frame_index >= static_cast<size_t>(frames_pushed_) || mask_stride < static_cast<size_t>(camera_.width)) {
+  if (frame_index >= static_cast<size_t>(frames_pushed_) ||
+      !rows_fit(mask_stride, static_cast<size_t>(camera_.width), static_cast<size_t>(camera_.height), 1)) {
     return ARTSEG_ERR_INVALID_ARGUMENT;
   }
   for (const Slot& slot : slots_) {
@@ -524,7 +544,9 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
                                          size_t mask_stride, double state, uint8_t* mask_out, size_t out_stride) {
   if (!solution_.valid) return ARTSEG_ERR_WRONG_CALL_ORDER;
   const auto width = static_cast<size_t>(camera_.width);
-  if (stride_px < width || out_stride < width || (person_mask != nullptr && mask_stride < width)) {
+  const auto height = static_cast<size_t>(camera_.height);
+  if (!rows_fit(stride_px, width, height, sizeof(uint16_t)) || !rows_fit(out_stride, width, height, 1) ||
+      (person_mask != nullptr && !rows_fit(mask_stride, width, height, 1))) {
     return ARTSEG_ERR_INVALID_ARGUMENT;
   }
   const cloud::DepthView view = view_of(depth, stride_px);

@@ -18,6 +18,8 @@ EstimatorSettings make_settings(const artseg_config_t& c) {
   s.hand.min_confidence = static_cast<float>(c.keypoint_min_confidence);
   s.hand.min_valid_keypoints = static_cast<int>(c.hand_min_keypoints);
   s.hand.depth_window_radius_px = static_cast<int>(c.hand_depth_window_px);
+  s.hand.min_depth_m = c.min_depth_m;
+  s.hand.max_depth_m = c.max_depth_m;
 
   s.icp.outer_iterations = static_cast<int>(c.icp_iterations);
   s.icp.gate_start_m = c.icp_gate_start_m;

@@ -9,10 +9,26 @@ namespace {
 constexpr int kMaxWindowRadius = 7;
 constexpr int kMaxWindowPixels = (2 * kMaxWindowRadius + 1) * (2 * kMaxWindowRadius + 1);
 
+// Depth counts an observation may use: [low, high], 0 excluded.
+struct CountRange {
+  uint32_t low = 1;
+  uint32_t high = 65535;
+  bool contains(uint16_t count) const { return count >= low && count <= high; }
+};
+
+CountRange valid_counts(double unit_m, const HandTrackSettings& settings) {
+  CountRange range;
+  const double low = std::ceil(settings.min_depth_m / unit_m);
+  const double high = std::floor(settings.max_depth_m / unit_m);
+  range.low = static_cast<uint32_t>(std::clamp(low, 1.0, 65536.0));
+  range.high = static_cast<uint32_t>(std::clamp(high, 0.0, 65535.0));
+  return range;
+}
+
 // The median depth count in the window around (u, v), or 0 when none is valid.
 // Person pixels are preferred when a mask is given and any lies in the window.
 uint16_t window_median_count(const cloud::DepthView& depth, const cloud::MaskView& mask, int u,
-                             int v, int radius) {
+                             int v, int radius, const CountRange& valid) {
   std::array<uint16_t, kMaxWindowPixels> all{};
   std::array<uint16_t, kMaxWindowPixels> person{};
   size_t all_count = 0;
@@ -23,7 +39,7 @@ uint16_t window_median_count(const cloud::DepthView& depth, const cloud::MaskVie
       const int y = v + dv;
       if (!depth.contains(x, y)) continue;
       const uint16_t count = depth.at(x, y);
-      if (count == 0) continue;
+      if (!valid.contains(count)) continue;  // no measurement, or outside the sensor's range
       all[all_count++] = count;
       if (mask.present() && mask.at(x, y)) person[person_count++] = count;
     }
@@ -52,6 +68,7 @@ HandObservation observe_hand(const cloud::DepthView& depth, const geometry::Pinh
   HandObservation hand;
   if (keypoints_uvc == nullptr || depth.counts == nullptr) return hand;
   const int radius = std::clamp(settings.depth_window_radius_px, 0, kMaxWindowRadius);
+  const CountRange valid = valid_counts(depth.unit_m, settings);
 
   std::array<double, kHandKeypoints> depth_m{};
   std::array<double, kHandKeypoints> sorted_depths{};
@@ -63,7 +80,7 @@ HandObservation observe_hand(const cloud::DepthView& depth, const geometry::Pinh
     const float confidence = keypoints_uvc[3 * index + 2];
     if (!keypoint_usable(u, v, confidence, depth, settings.min_confidence)) continue;
     const uint16_t count = window_median_count(depth, person_mask, static_cast<int>(std::lround(u)),
-                                               static_cast<int>(std::lround(v)), radius);
+                                               static_cast<int>(std::lround(v)), radius, valid);
     if (count == 0) continue;
     depth_m[index] = static_cast<double>(count) * depth.unit_m;
     hand.confidence[index] = confidence;

@@ -26,6 +26,10 @@ struct HandTrackSettings {
   // Keypoints whose depth is farther than this from the hand's median depth
   // are rejected (a finger's window fell on the wall behind it).
   double max_depth_deviation_m = 0.15;
+  // Depths outside this range are no measurement for the look-up (the
+  // estimator passes its valid depth range, config min/max_depth_m).
+  double min_depth_m = 0.0;
+  double max_depth_m = 1e9;
 };
 
 struct HandObservation {
