@@ -18,6 +18,7 @@ option(ARTSEG_BUILD_PORT "Build the port layer (files, formats, CLI; needs OpenC
 option(ARTSEG_BUILD_SHARED "Build the shared core library besides the static one" ON)
 option(ARTSEG_WARNINGS_AS_ERRORS "Treat compiler warnings on artseg targets as errors" OFF)
 option(ARTSEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARTSEG_FUZZ "Build the fuzz targets with libFuzzer (clang; ASan + UBSan)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -31,6 +32,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(ArtsegWarnings)
 include(ArtsegSanitizers)
+include(ArtsegFuzz)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nanoflann 1.4 REQUIRED)

@@ -4,6 +4,8 @@
 #   preset (CMakePresets.json), build once, run its tests with ctest:
 #     dev       x86-64, RelWithDebInfo, warnings as errors (install test excluded)
 #     sanitize  AddressSanitizer + UndefinedBehaviorSanitizer, everything incl. tests
+#     fuzz      clang-14 libFuzzer targets (ASan + UBSan): replay the seed corpus,
+#               then fuzz each target for ARTSEG_FUZZ_SECONDS (default 30) s
 #     aarch64   cross build of the core + tests, tests under qemu-aarch64
 #     armhf     cross build of the core + tests (build only, see BUILD_ONLY)
 #     install   `cmake --install` of the dev tree + consumer projects (ctest -L install)
@@ -18,7 +20,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 
-ALL_STEPS=(dev sanitize aarch64 armhf install)
+ALL_STEPS=(dev sanitize fuzz aarch64 armhf install)
 if [[ $# -gt 0 ]]; then
   STEPS=("$@")
 else
@@ -45,6 +47,10 @@ SANITIZER_ENV=(
   "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1"
   "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
 )
+
+# The fuzz step: seconds per target, and the targets (tests/fuzz/).
+FUZZ_SECONDS="${ARTSEG_FUZZ_SECONDS:-30}"
+FUZZ_TARGETS=(fuzz_manifest fuzz_keypoints fuzz_trajectory fuzz_c_api)
 
 declare -A RESULT=() COUNTS=() BUILD_S=() TEST_S=()
 overall=0
@@ -118,6 +124,41 @@ run_install() {
   if [[ $rc -eq 0 ]]; then RESULT[install]="ok"; else RESULT[install]="TESTS FAILED"; overall=1; fi
 }
 
+# The fuzz tree (build + corpus replay through run_tree), then each target
+# fuzzed for FUZZ_SECONDS. New inputs go to build/fuzz/fuzz-work/<target>
+# (the committed corpus is only read); a crash leaves its input in
+# build/fuzz/fuzz-artifacts/ (add it to tests/fuzz/corpus/<target>/ once fixed).
+run_fuzz() {
+  run_tree fuzz
+  [[ "${RESULT[fuzz]}" == ok ]] || return 0
+  local t0 failed=0 passed=0 target work log execs
+  t0=$(date +%s)
+  banner "fuzz: each target for ${FUZZ_SECONDS} s"
+  mkdir -p "$ROOT/build/fuzz/fuzz-artifacts"
+  for target in "${FUZZ_TARGETS[@]}"; do
+    work="$ROOT/build/fuzz/fuzz-work/$target"
+    log="$LOG_DIR/fuzz-$target.log"
+    mkdir -p "$work"
+    if "$ROOT/build/fuzz/tests/fuzz/$target" -max_total_time="$FUZZ_SECONDS" -timeout=30 -rss_limit_mb=2048 \
+         -print_final_stats=1 -artifact_prefix="$ROOT/build/fuzz/fuzz-artifacts/$target-" \
+         "$work" "$ROOT/tests/fuzz/corpus/$target" >"$log" 2>&1; then
+      passed=$((passed + 1))
+      execs="$(grep -E '^stat::number_of_executed_units' "$log" | awk '{print $2}' || true)"
+      echo "$target: ok, ${execs:-?} executions in ${FUZZ_SECONDS} s"
+    else
+      failed=$((failed + 1))
+      echo "$target: FAILED (log $log):"
+      tail -n 40 "$log"
+    fi
+  done
+  TEST_S[fuzz]=$(( TEST_S[fuzz] + $(date +%s) - t0 ))
+  # Counts: the corpus replays (ctest) plus one per fuzzed target.
+  if [[ "${COUNTS[fuzz]}" =~ ^([0-9]+)/([0-9]+)$ ]]; then
+    COUNTS[fuzz]="$((BASH_REMATCH[1] + passed))/$((BASH_REMATCH[2] + ${#FUZZ_TARGETS[@]}))"
+  fi
+  if [[ $failed -ne 0 ]]; then RESULT[fuzz]="FUZZER FAILED"; overall=1; fi
+}
+
 banner "set-up"
 t0=$(date +%s)
 "$ROOT/scripts/setup-debian.sh"
@@ -127,6 +168,7 @@ for step in "${STEPS[@]}"; do
   case "$step" in
     dev) run_tree dev -LE '^install$' ;;
     install) run_install ;;
+    fuzz) run_fuzz ;;
     *) run_tree "$step" ;;
   esac
 done

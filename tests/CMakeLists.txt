@@ -26,6 +26,7 @@ add_subdirectory(refine)
 add_subdirectory(buffer)
 add_subdirectory(pipeline)
 add_subdirectory(reliability)
+add_subdirectory(fuzz)
 
 if(ARTSEG_BUILD_PORT)
   add_subdirectory(port)
