@@ -19,6 +19,7 @@ option(ARTSEG_BUILD_SHARED "Build the shared core library besides the static one
 option(ARTSEG_WARNINGS_AS_ERRORS "Treat compiler warnings on artseg targets as errors" OFF)
 option(ARTSEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARTSEG_FUZZ "Build the fuzz targets with libFuzzer (clang; ASan + UBSan)" OFF)
+option(ARTSEG_TSAN "Build with ThreadSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

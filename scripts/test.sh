@@ -6,6 +6,7 @@
 #     sanitize  AddressSanitizer + UndefinedBehaviorSanitizer, everything incl. tests
 #     fuzz      clang-14 libFuzzer targets (ASan + UBSan): replay the seed corpus,
 #               then fuzz each target for ARTSEG_FUZZ_SECONDS (default 30) s
+#     tsan      ThreadSanitizer (clang-14): the core + tests/reliability/test_threads
 #     aarch64   cross build of the core + tests, tests under qemu-aarch64
 #     armhf     cross build of the core + tests (build only, see BUILD_ONLY)
 #     install   `cmake --install` of the dev tree + consumer projects (ctest -L install)
@@ -20,7 +21,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 
-ALL_STEPS=(dev sanitize fuzz aarch64 armhf install)
+ALL_STEPS=(dev sanitize fuzz tsan aarch64 armhf install)
 if [[ $# -gt 0 ]]; then
   STEPS=("$@")
 else

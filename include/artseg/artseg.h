@@ -419,7 +419,11 @@ ARTSEG_API artseg_status artseg_estimate(artseg_estimator* estimator, artseg_res
 
 /* The joint state of pushed frame frame_index (0 = the first after the
  * background) from the last successful estimate: the aligned state for a
- * buffered frame, else one from its hand position under the joint. */
+ * buffered frame, else one from its hand position under the joint.
+ * ARTSEG_ERR_WRONG_CALL_ORDER without a successful estimate,
+ * ARTSEG_ERR_INVALID_ARGUMENT past the frames pushed, and
+ * ARTSEG_ERR_FRAME_NOT_BUFFERED for a frame whose record was thinned out
+ * (streams longer than max_frame_records keep every 2nd, 4th, ... frame). */
 ARTSEG_API artseg_status artseg_frame_state(const artseg_estimator* estimator, size_t frame_index,
                                             double* state_out);
 

@@ -30,6 +30,9 @@ artseg_camera_t to_camera(const io::RecordingManifest& m) {
   return c;
 }
 
+// The largest max_frame_records artseg_config_validate accepts.
+constexpr size_t kMaxFrameRecords = 10000000;
+
 io::EstimateResult failure(artseg_status status, const std::string& detail) {
   io::EstimateResult r;
   r.status = artseg_status_name(status);
@@ -48,8 +51,16 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
   const double start_s = monotonic_seconds(nullptr);
   const io::RecordingManifest manifest = io::read_manifest(dir);
   const artseg_camera_t camera = to_camera(manifest);
+  // The frame count is known up front: a record for every frame, so that
+  // every frame gets its own state (a longer stream than max_frame_records
+  // would have its records thinned, and thinned-out frames no state).
+  artseg_config_t config = options.config;
+  const size_t frame_total = manifest.frame_indices.size();
+  if (config.max_frame_records < frame_total && frame_total <= kMaxFrameRecords) {
+    config.max_frame_records = static_cast<uint32_t>(frame_total);
+  }
   artseg_estimator* raw = nullptr;
-  const artseg_status created = artseg_create(&options.config, &camera, nullptr, 0, &raw);
+  const artseg_status created = artseg_create(&config, &camera, nullptr, 0, &raw);
   if (created != ARTSEG_OK) {
     run.result = failure(created, "creating the estimator for this camera and config");
     return run;
@@ -105,7 +116,11 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
   r.frame_indices = manifest.frame_indices;
   for (size_t k = 0; k < frame_count; ++k) {
     double state = 0.0;
-    artseg_frame_state(estimator.get(), k, &state);
+    status = artseg_frame_state(estimator.get(), k, &state);
+    if (status != ARTSEG_OK) {  // never a made-up state
+      run.result = failure(status, "state of frame " + std::to_string(manifest.frame_indices[k]));
+      return run;
+    }
     r.states.push_back(state);
   }
   if (options.compute_masks) {

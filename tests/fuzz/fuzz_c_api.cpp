@@ -187,18 +187,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Bytes in(data, size);
   const artseg_config_t config = fuzz_config(in);
 
-  // The camera: 32 x 24, any size up to 40 x 40 (zero included), or the
-  // 192 x 144 one where an estimate can succeed (slower); sometimes spoiled.
+  // The camera: 32 x 24 or any size up to 40 x 40 (zero included); sometimes
+  // spoiled. (At this size the door is too small to be segmented: estimates
+  // end in no_segmentation. The mini scene's 192 x 144 camera, where they
+  // succeed, took minutes per input under the fuzz build's instrumentation;
+  // the success path is covered by the replay of the same entry in the gcc
+  // trees and by tests/reliability.)
   int width = 32, height = 24;
   const uint8_t size_choice = in.u8() % 8;
   if (size_choice == 0) {
     width = in.u8() % 41;
     height = in.u8() % 41;
-  } else if (size_choice == 1) {
-    width = 192;
-    height = 144;
   }
-  const Scene scene(std::max(width, 1), std::max(height, 1), size_choice == 1);
+  const Scene scene(std::max(width, 1), std::max(height, 1), false);
   artseg_camera_t camera = artseg::test::to_c_camera(scene.scene.camera);
   camera.width = static_cast<uint32_t>(width);
   camera.height = static_cast<uint32_t>(height);

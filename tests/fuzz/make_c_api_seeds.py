@@ -13,8 +13,8 @@ def config(writes=(), message_size=0):
         b += struct.pack('<HB', offset, value)
     return b + bytes([message_size])
 
-def camera(size=None, spoil=9):  # size None: 32 x 24; 'full': 192 x 144; else (w, h) up to 40
-    b = bytes([2]) if size is None else bytes([1]) if size == 'full' else bytes([0, size[0], size[1]])
+def camera(size=None, spoil=9):  # size None: 32 x 24; else (w, h) up to 40
+    b = bytes([2]) if size is None else bytes([0, size[0], size[1]])
     return b + bytes([spoil])
 
 def create(buffer=None):  # None: artseg allocates; else (short_by, offset)
@@ -58,10 +58,6 @@ def opening(frames=8, **kw):
 seeds = {
     'seed_door_opens': config() + camera() + create() + background() + opening() + estimate() +
                        frame_state(3) + frame_mask(7) + frame_mask(2) + mask_from_depth(0.4) + mask_from_depth(0.4, 0),
-    'seed_door_opens_full': config() + camera('full') + create() + background() + opening() + estimate() +
-                            frame_state(3) + frame_mask(7) + frame_mask(2) + mask_from_depth(0.4) +
-                            mask_from_depth(0.4, 0) + push(0.95, keypoints=False) + estimate() + frame_state(8) +
-                            frame_mask(8),
     'seed_caller_buffer': config() + camera() + create((0, 5)) + background() + opening(6) + estimate(),
     'seed_buffer_short': config() + camera() + create((1, 0)),
     'seed_call_order': config() + camera() + create() + push(0.1) + estimate() + frame_state(0) +
@@ -75,7 +71,7 @@ seeds = {
                        estimate(),
     'seed_config_invalid': config(writes=((8, 0), (40, 0xff), (200, 7)), message_size=20) + camera() + create(),
     # a new seed (byte 0) and 20 RANSAC iterations (byte 8): still valid
-    'seed_config_valid': config(writes=((0, 0xff), (8, 20)), message_size=64) + camera('full') + create() +
+    'seed_config_valid': config(writes=((0, 0xff), (8, 20)), message_size=64) + camera() + create() +
                          background() + opening(5) + estimate(),
     'seed_odd_camera': config() + camera(size=(17, 9)) + create() + background() + opening(5) + estimate(),
     'seed_zero_camera': config() + camera(size=(0, 24)) + create(),

@@ -1,5 +1,24 @@
-# Reliability (issue #6): the bad-input matrix through the C API and the CLI.
+# Reliability (issue #6): the bad-input matrix through the C API and the CLI,
+# the soak test, the threading test.
 artseg_add_test(test_bad_inputs_api test_bad_inputs_api.cpp)
+
+# Two estimators on two threads (also built alone by the `tsan` preset).
+artseg_add_test(test_threads test_threads.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(test_threads PRIVATE Threads::Threads)
+
+# Its own executable: it replaces the global operator new to measure the heap.
+# Label "soak": 10,000 frames in the dev tree; the sanitize tree, where every
+# access is checked and the run is much slower, soaks a shorter stream.
+artseg_add_test(test_soak test_soak.cpp)
+set_tests_properties(test_soak PROPERTIES LABELS soak)
+if(ARTSEG_SANITIZE)
+  set_tests_properties(test_soak PROPERTIES ENVIRONMENT ARTSEG_SOAK_FRAMES=2000)
+endif()
+# The replacement operators free what malloc returned, which GCC cannot see through.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(test_soak PRIVATE -Wno-mismatched-new-delete)
+endif()
 
 if(ARTSEG_BUILD_PORT)
   # The same matrix through `artseg estimate`: files cut short, corrupted,

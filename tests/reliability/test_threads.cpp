@@ -1,0 +1,183 @@
+// The threading rules of include/artseg/artseg.h: distinct estimators used
+// from different threads at once give bitwise the results each gives alone,
+// and the functions without an estimator are reentrant. Built with
+// ThreadSanitizer in the `tsan` tree (scripts/test.sh step tsan), where any
+// data race between the two is reported and fails the test.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <thread>
+#include <vector>
+
+#include "artseg/artseg.h"
+#include "support/mini_scene.hpp"
+
+namespace {
+
+constexpr int kFrames = 10;
+
+// The inputs, rendered once and shared (read-only) by every thread.
+struct Inputs {
+  artseg::test::MiniScene scene;
+  artseg_camera_t camera{};
+  std::vector<uint16_t> background;
+  std::vector<std::vector<uint16_t>> depth;
+  std::vector<std::vector<float>> keypoints;
+  std::vector<double> hand_track_xyz;  // the handle's path, for artseg_fit_track
+  explicit Inputs(const artseg::test::MiniScene& s, double last_state) : scene(s) {
+    camera = artseg::test::to_c_camera(scene.camera);
+    std::vector<uint8_t> part;
+    scene.render(0.0, background, part);
+    for (int k = 0; k < kFrames; ++k) {
+      const double state = last_state * k / (kFrames - 1);
+      depth.emplace_back();
+      scene.render(state, depth.back(), part);
+      keypoints.push_back(scene.keypoints(state));
+      const artseg::Vec3 hand = artseg::geometry::joint_motion(scene.joint, state).apply(scene.handle_m);
+      hand_track_xyz.insert(hand_track_xyz.end(), {hand.x(), hand.y(), hand.z()});
+    }
+  }
+};
+
+// Everything one run produces, compared bit for bit.
+struct Outcome {
+  artseg_status status = ARTSEG_ERR_INTERNAL;
+  std::vector<unsigned char> result_bytes;  // the result's fields, timing excluded
+  std::vector<double> states;
+  std::vector<uint8_t> masks;
+  artseg_status fit_status = ARTSEG_ERR_INTERNAL;
+  std::vector<unsigned char> fit_bytes;
+};
+
+template <typename T>
+void append(std::vector<unsigned char>& out, const T& value) {
+  const auto* p = reinterpret_cast<const unsigned char*>(&value);
+  out.insert(out.end(), p, p + sizeof value);
+}
+
+std::vector<unsigned char> bytes_of(const artseg_result_t& r) {
+  std::vector<unsigned char> out;
+  append(out, r.type);
+  append(out, r.type_confidence);
+  append(out, r.axis_direction);
+  append(out, r.axis_point);
+  append(out, r.range);
+  append(out, r.residual_m);
+  append(out, r.iterations);
+  append(out, r.direction_uncertainty_deg);
+  append(out, r.point_uncertainty_m);
+  append(out, r.frames_used);
+  append(out, r.frames_used_index);
+  append(out, r.segmented_points);
+  return out;
+}
+
+std::vector<unsigned char> bytes_of(const artseg_track_fit_t& f) {
+  std::vector<unsigned char> out;
+  append(out, f.type);
+  append(out, f.type_confidence);
+  append(out, f.axis_direction);
+  append(out, f.axis_point);
+  append(out, f.radius_m);
+  append(out, f.swept_angle_rad);
+  append(out, f.inlier_count);
+  append(out, f.rms_residual_m);
+  return out;
+}
+
+// One whole run; no Catch2 macros here (they are not thread-safe): failures
+// come back in the outcome.
+Outcome run(const Inputs& in) {
+  Outcome out;
+  artseg_estimator* e = nullptr;
+  if (artseg_create(nullptr, &in.camera, nullptr, 0, &e) != ARTSEG_OK) return out;
+  const size_t w = in.camera.width;
+  artseg_status status = artseg_set_background(e, in.background.data(), w);
+  for (size_t k = 0; k < in.depth.size() && status == ARTSEG_OK; ++k) {
+    status = artseg_push_frame(e, in.depth[k].data(), w, in.keypoints[k].data(), nullptr, 0, static_cast<double>(k));
+  }
+  artseg_result_t result;
+  if (status == ARTSEG_OK) status = artseg_estimate(e, &result);
+  out.status = status;
+  if (status == ARTSEG_OK) {
+    out.result_bytes = bytes_of(result);
+    std::vector<uint8_t> mask(w * in.camera.height);
+    for (size_t k = 0; k < in.depth.size(); ++k) {
+      double state = 0.0;
+      if (artseg_frame_state(e, k, &state) != ARTSEG_OK) out.status = ARTSEG_ERR_INTERNAL;
+      out.states.push_back(state);
+      if (artseg_frame_mask(e, k, mask.data(), w) != ARTSEG_OK) out.status = ARTSEG_ERR_INTERNAL;
+      out.masks.insert(out.masks.end(), mask.begin(), mask.end());
+    }
+  }
+  artseg_destroy(e);
+  // The estimator-free functions on the same thread, at the same time as the other thread.
+  artseg_config_t config;
+  artseg_config_default(&config);
+  char message[64];
+  if (artseg_config_validate(&config, message, sizeof message) != ARTSEG_OK) out.fit_status = ARTSEG_ERR_INTERNAL;
+  artseg_track_fit_t fit;
+  out.fit_status = artseg_fit_track(&config, in.hand_track_xyz.data(), in.keypoints.size(), nullptr, &fit);
+  out.fit_bytes = bytes_of(fit);
+  return out;
+}
+
+void check_same(const Outcome& alone, const Outcome& together) {
+  CHECK(together.status == alone.status);
+  CHECK(together.result_bytes == alone.result_bytes);
+  CHECK(std::memcmp(together.states.data(), alone.states.data(), alone.states.size() * sizeof(double)) == 0);
+  CHECK(together.states.size() == alone.states.size());
+  CHECK(together.masks == alone.masks);
+  CHECK(together.fit_status == alone.fit_status);
+  CHECK(together.fit_bytes == alone.fit_bytes);
+}
+
+}  // namespace
+
+TEST_CASE("two estimators on two threads at once: bitwise the results of one at a time") {
+  const Inputs door(artseg::test::cabinet_door(), 0.9);
+  const Inputs drawer(artseg::test::flush_drawer(), 0.25);
+  const Outcome door_alone = run(door);
+  const Outcome drawer_alone = run(drawer);
+  REQUIRE(door_alone.status == ARTSEG_OK);
+  REQUIRE(drawer_alone.status == ARTSEG_OK);
+  REQUIRE(door_alone.fit_status == ARTSEG_OK);
+
+  SECTION("the same inputs on both threads") {
+    Outcome a, b;
+    std::thread ta([&] { a = run(door); });
+    std::thread tb([&] { b = run(door); });
+    ta.join();
+    tb.join();
+    check_same(door_alone, a);
+    check_same(door_alone, b);
+  }
+  SECTION("different inputs on the two threads") {
+    Outcome a, b;
+    std::thread ta([&] { a = run(door); });
+    std::thread tb([&] { b = run(drawer); });
+    ta.join();
+    tb.join();
+    check_same(door_alone, a);
+    check_same(drawer_alone, b);
+  }
+  SECTION("an estimator handed from one thread to another between calls") {
+    artseg_estimator* e = nullptr;
+    REQUIRE(artseg_create(nullptr, &door.camera, nullptr, 0, &e) == ARTSEG_OK);
+    const size_t w = door.camera.width;
+    artseg_status status = ARTSEG_ERR_INTERNAL;
+    std::thread([&] { status = artseg_set_background(e, door.background.data(), w); }).join();
+    REQUIRE(status == ARTSEG_OK);
+    for (size_t k = 0; k < door.depth.size(); ++k) {
+      std::thread([&] {
+        status = artseg_push_frame(e, door.depth[k].data(), w, door.keypoints[k].data(), nullptr, 0, 0.0);
+      }).join();
+      REQUIRE(status == ARTSEG_OK);
+    }
+    artseg_result_t result;
+    std::thread([&] { status = artseg_estimate(e, &result); }).join();
+    REQUIRE(status == ARTSEG_OK);
+    CHECK(bytes_of(result) == door_alone.result_bytes);
+    artseg_destroy(e);
+  }
+}
