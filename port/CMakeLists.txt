@@ -23,3 +23,7 @@ add_subdirectory(io)
 add_subdirectory(cli)
 add_subdirectory(eval)
 add_subdirectory(app)
+# The benchmark interposes malloc (its counting allocator): not with the sanitizers.
+if(NOT ARTSEG_SANITIZE)
+  add_subdirectory(bench)
+endif()

@@ -30,6 +30,11 @@ if(ARTSEG_BUILD_PORT)
   add_subdirectory(port)
   add_subdirectory(fixtures)
   add_subdirectory(eval)
+  # The benchmark's smoke run: 1 repetition of an 8-frame Kinect v2 recording (not timed).
+  if(TARGET artseg_bench)
+    add_test(NAME artseg_bench_smoke COMMAND artseg_bench --smoke --work ${PROJECT_BINARY_DIR}/bench-smoke)
+    set_tests_properties(artseg_bench_smoke PROPERTIES LABELS "bench;fast" TIMEOUT 300)
+  endif()
 endif()
 
 # Sanitizer build only: canaries proving the sanitizers report and halt.

@@ -1,0 +1,79 @@
+#include "bench/measure.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include "app/run_estimate.hpp"
+#include "bench/core_run.hpp"
+#include "bench/floor.hpp"
+#include "bench/heap_counter.hpp"
+
+namespace artseg::bench {
+
+WorkloadFigures measure_workload(const LoadedWorkload& workload, const MeasureOptions& options) {
+  WorkloadFigures fig;
+  fig.spec = workload.spec;
+  fig.width = workload.recording.camera.width;
+  fig.height = workload.recording.camera.height;
+  fig.frames = workload.frames.size();
+  std::map<std::string, std::vector<double>> samples;
+  CoreRunOptions core;
+  for (int rep = 0; rep < options.repetitions; ++rep) {
+    const CoreRun run = run_core(workload, core);
+    fig.status = run.create_status != ARTSEG_OK ? artseg_status_name(run.create_status)
+                                                : artseg_status_name(run.status);
+    fig.memory_required = run.memory_required;
+    fig.push_allocations = run.push_allocations;
+    fig.estimate_allocations = run.estimate_allocations;
+    if (run.create_status != ARTSEG_OK) return fig;
+    const artseg_timing_t& t = run.result.timing;
+    std::vector<double> pushes = run.push_ms;
+    samples["push_per_frame"].push_back(summarize(pushes).median);
+    samples["push_max"].push_back(*std::max_element(pushes.begin(), pushes.end()));
+    const double n = static_cast<double>(pushes.size());
+    samples["push_labels_per_frame"].push_back(t.push_labels_ms / n);
+    samples["push_cloud_per_frame"].push_back(t.push_cloud_ms / n);
+    samples["push_total"].push_back(t.push_total_ms);
+    samples["initial_fit"].push_back(t.initial_fit_ms);
+    samples["alignment"].push_back(t.alignment_ms);
+    samples["segmentation"].push_back(t.segmentation_ms);
+    samples["refinement"].push_back(t.refinement_ms);
+    samples["estimate"].push_back(run.estimate_ms);
+    samples["states_and_masks"].push_back(run.masks_ms);
+  }
+  for (auto& [name, values] : samples) fig.stage_ms[name] = summarize(values);
+  fig.push_stages = push_breakdown(workload, core.config);
+
+  if (!options.end_to_end) return fig;
+  std::vector<double> floor, in_process, cli;
+  app::EstimateOptions estimate_options;
+  for (int rep = 0; rep < options.repetitions; ++rep) {
+    floor.push_back(decode_and_backproject(workload.dir).ms);
+    const HeapCounts before = heap_counts();
+    reset_heap_peak();
+    const app::EstimateRun run = app::run_estimate(workload.dir, estimate_options);
+    in_process.push_back(run.wall_ms);
+    fig.heap_peak_in_process = heap_counts().peak_bytes - before.live_bytes;
+    if (!options.artseg_exe.empty()) {
+      const ChildRun child = run_cli_estimate(options.artseg_exe, workload.dir, options.out_dir);
+      if (!child.started) {
+        fig.cli_status = "could not start " + options.artseg_exe;
+      } else {
+        // Exit 0 = ok; otherwise the estimator's failure (the same as the core's status).
+        fig.cli_status = child.exit_code == 0 ? "ok" : "exit " + std::to_string(child.exit_code);
+        cli.push_back(child.wall_ms);
+        fig.cli_peak_rss_mb = std::max(fig.cli_peak_rss_mb, child.peak_rss_mb);
+      }
+    }
+  }
+  fig.floor_ms = summarize(floor);
+  fig.in_process_ms = summarize(in_process);
+  fig.cli_ms = summarize(cli);
+  if (fig.floor_ms.median > 0.0) {
+    fig.ratio_in_process = fig.in_process_ms.median / fig.floor_ms.median;
+    fig.ratio_cli = fig.cli_ms.median / fig.floor_ms.median;
+  }
+  return fig;
+}
+
+}  // namespace artseg::bench
