@@ -1,11 +1,35 @@
 #include "align/alignment_problem.hpp"
 
+#include <cstring>
+
 namespace artseg::align {
+
+namespace {
+
+// Equal bits: the same motion (0.0 and -0.0 are kept apart).
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+}  // namespace
 
 void AlignmentProblem::evaluate(const Params& params, solve::Linearization& lin) const {
   const int jd = joint_dim();
+  // The pairs come grouped by frame pair, so consecutive pairs share the state
+  // difference: what depends on it alone is computed once per group.
+  bool have_terms = false;
+  double terms_delta = 0.0;
+  geometry::RigidMotion motion;
+  geometry::JointStateTerms terms;
   for (const Correspondence& c : pairs_) {
     const double delta = params.states_m_or_rad[c.frame_b] - params.states_m_or_rad[c.frame_a];
+    if (!have_terms || !same_bits(delta, terms_delta)) {
+      if (lin.with_jacobian()) {
+        terms = geometry::joint_state_terms(params.joint, delta);
+      } else {
+        motion = geometry::joint_motion(params.joint, delta);
+      }
+      terms_delta = delta;
+      have_terms = true;
+    }
     const Vec3 p = c.p_a_m.cast<double>();
     const Vec3 q = c.q_b_m.cast<double>();
     const solve::RobustLoss& loss = losses_[c.loss_group];
@@ -13,7 +37,7 @@ void AlignmentProblem::evaluate(const Params& params, solve::Linearization& lin)
     const bool to_plane = c.normal_b.squaredNorm() > 0.5f;
     const Vec3 n = c.normal_b.cast<double>();
     if (!lin.with_jacobian()) {
-      const Vec3 r = geometry::joint_motion(params.joint, delta).apply(p) - q;
+      const Vec3 r = motion.apply(p) - q;
       if (to_plane) {
         lin.add_cost(Eigen::Matrix<double, 1, 1>(n.dot(r)), loss, weight);
       } else {
@@ -21,7 +45,7 @@ void AlignmentProblem::evaluate(const Params& params, solve::Linearization& lin)
       }
       continue;
     }
-    const geometry::MotionJacobian jac = geometry::motion_jacobian(params.joint, delta, p);
+    const geometry::MotionJacobian jac = geometry::motion_jacobian(params.joint, delta, terms, p);
     const Eigen::Matrix<double, 3, 1> r = jac.moved - q;
     // Columns: the joint's tangent step, then d r / d m_b = +d_state and
     // d r / d m_a = -d_state (frames at the reference have no column).

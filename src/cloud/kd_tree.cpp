@@ -59,11 +59,18 @@ void KdTree::build_recursive(size_t node, size_t lo, size_t hi) {
 Neighbor KdTree::nearest(const Vec3f& query, float max_distance_m) const {
   Neighbor best;
   best.squared_distance_m2 = max_distance_m * max_distance_m;
-  if (count_ > 0) nearest_recursive(0, 0, count_, query, best);
+  Vec3f cell_offset = Vec3f::Zero();
+  if (count_ > 0) nearest_recursive(0, 0, count_, query, cell_offset, best);
   return best;
 }
 
-void KdTree::nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query,
+// cell_offset: per axis, the query's offset to the cell of `node` (0 inside
+// its range), so cell_offset.squaredNorm() is a lower bound of the squared
+// distance to any of its points (Arya and Mount's incremental distance). The
+// answer, the point of smallest (squared distance, index), is the same as a
+// brute-force search's: a cell is skipped only when its bound exceeds the best
+// squared distance found, with a margin of many float roundings.
+void KdTree::nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, Vec3f& cell_offset,
                                Neighbor& best) const {
   const KdNode& n = nodes_[node];
   if (n.axis == kLeafAxis) {
@@ -83,20 +90,21 @@ void KdTree::nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& q
   const size_t mid = lo + (hi - lo) / 2;
   const float offset = query[n.axis] - n.split;
   const bool left_first = offset <= 0.0f;
-  const size_t near_child = left_first ? 2 * node + 1 : 2 * node + 2;
-  const size_t far_child = left_first ? 2 * node + 2 : 2 * node + 1;
   if (left_first) {
-    nearest_recursive(near_child, lo, mid, query, best);
+    nearest_recursive(2 * node + 1, lo, mid, query, cell_offset, best);
   } else {
-    nearest_recursive(near_child, mid, hi, query, best);
+    nearest_recursive(2 * node + 2, mid, hi, query, cell_offset, best);
   }
-  if (offset * offset <= best.squared_distance_m2) {
+  const float saved = cell_offset[n.axis];
+  cell_offset[n.axis] = offset;
+  if (cell_offset.squaredNorm() <= best.squared_distance_m2 * kPruneMargin) {
     if (left_first) {
-      nearest_recursive(far_child, mid, hi, query, best);
+      nearest_recursive(2 * node + 2, mid, hi, query, cell_offset, best);
     } else {
-      nearest_recursive(far_child, lo, mid, query, best);
+      nearest_recursive(2 * node + 1, lo, mid, query, cell_offset, best);
     }
   }
+  cell_offset[n.axis] = saved;
 }
 
 }  // namespace artseg::cloud

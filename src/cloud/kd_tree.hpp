@@ -57,7 +57,7 @@ class KdTree {
 
  private:
   void build_recursive(size_t node, size_t lo, size_t hi);
-  void nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query,
+  void nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, Vec3f& cell_offset,
                          Neighbor& best) const;
   template <typename Visit>
   void radius_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, float radius2,
@@ -82,6 +82,9 @@ class KdTree {
   }
 
   static constexpr uint8_t kLeafAxis = 3;
+  // A cell is searched unless its distance bound exceeds the best by more than
+  // float rounding could explain (relative 1e-5 against about 4e-7).
+  static constexpr float kPruneMargin = 1.0f + 1e-5f;
   const Vec3f* positions_ = nullptr;
   size_t count_ = 0;
   Span<uint32_t> order_;

@@ -54,33 +54,47 @@ Joint joint_plus(const Joint& joint, const JointDelta& delta) {
   return out;
 }
 
-MotionJacobian motion_jacobian(const Joint& joint, double state, const Vec3& p) {
+JointStateTerms joint_state_terms(const Joint& joint, double state) {
+  JointStateTerms terms;
+  terms.basis = tangent_basis(joint.direction);
+  if (joint.type == JointType::kPrismatic) {
+    terms.state_basis = state * terms.basis;
+    return terms;
+  }
+  terms.cos_state = std::cos(state);
+  terms.sin_state = std::sin(state);
+  terms.rotation = axis_angle_rotation(joint.direction, state);
+  // d y / d l = I - R; the re-projection of l onto n^perp moves it along n,
+  // which (I - R) annihilates.
+  terms.i_minus_r_basis = (Mat3::Identity() - terms.rotation) * terms.basis;
+  return terms;
+}
+
+MotionJacobian motion_jacobian(const Joint& joint, double state, const JointStateTerms& terms, const Vec3& p) {
   MotionJacobian jac;
-  const Mat32 basis = tangent_basis(joint.direction);
   if (joint.type == JointType::kPrismatic) {
     // y = p + m t.
     jac.moved = p + state * joint.direction;
     jac.d_state = joint.direction;
-    jac.d_joint.leftCols<2>() = state * basis;
+    jac.d_joint.leftCols<2>() = terms.state_basis;
     return jac;
   }
   // y = R(theta, n)(p - l) + l.
   const Vec3& n = joint.direction;
   const Vec3 v = p - joint.point;
-  const double c = std::cos(state);
-  const double s = std::sin(state);
-  const Mat3 rotation = axis_angle_rotation(n, state);
-  const Vec3 rotated = rotation * v;
+  const Vec3 rotated = terms.rotation * v;
   jac.moved = rotated + joint.point;
   jac.d_state = n.cross(rotated);
   // d(R v)/dn for a free n: (1 - cos) (n v^T + (n . v) I) - sin [v]x.
-  const Mat3 d_rv_d_n =
-      (1.0 - c) * (n * v.transpose() + n.dot(v) * Mat3::Identity()) - s * skew(v);
-  jac.d_joint.leftCols<2>() = d_rv_d_n * basis;
-  // d y / d l = I - R; the re-projection of l onto n^perp moves it along n,
-  // which (I - R) annihilates.
-  jac.d_joint.rightCols<2>() = (Mat3::Identity() - rotation) * basis;
+  const Mat3 d_rv_d_n = (1.0 - terms.cos_state) * (n * v.transpose() + n.dot(v) * Mat3::Identity()) -
+                        terms.sin_state * skew(v);
+  jac.d_joint.leftCols<2>() = d_rv_d_n * terms.basis;
+  jac.d_joint.rightCols<2>() = terms.i_minus_r_basis;
   return jac;
+}
+
+MotionJacobian motion_jacobian(const Joint& joint, double state, const Vec3& p) {
+  return motion_jacobian(joint, state, joint_state_terms(joint, state), p);
 }
 
 }  // namespace artseg::geometry

@@ -51,4 +51,17 @@ struct MotionJacobian {
 };
 MotionJacobian motion_jacobian(const Joint& joint, double state, const Vec3& p);
 
+// What motion_jacobian computes from the joint and the state alone, to be
+// computed once for many points at one state (the alignment's frame pairs);
+// the two-step form gives bit-identical results.
+struct JointStateTerms {
+  Mat32 basis = Mat32::Zero();          // tangent_basis(direction)
+  Mat32 state_basis = Mat32::Zero();    // prismatic: state * basis
+  double cos_state = 1.0, sin_state = 0.0;  // revolute
+  Mat3 rotation = Mat3::Identity();     // revolute: R(state, n)
+  Mat32 i_minus_r_basis = Mat32::Zero();  // revolute: (I - R) basis
+};
+JointStateTerms joint_state_terms(const Joint& joint, double state);
+MotionJacobian motion_jacobian(const Joint& joint, double state, const JointStateTerms& terms, const Vec3& p);
+
 }  // namespace artseg::geometry
