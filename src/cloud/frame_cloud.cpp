@@ -10,12 +10,10 @@ namespace artseg::cloud {
 namespace {
 
 // Adds the pixels of one label to the table at one voxel edge; false when the
-// cells would outnumber `limit` (then the table holds a partial pass). With
-// accumulate false only the cells are created (no sums, no normals): the cell
-// count, and so every fit decision, is the same, at a fraction of the cost.
+// cells would outnumber `limit` (then the table holds a partial pass).
 bool voxelise(const DepthView& depth, Span<const PixelLabel> labels, const RayTable& rays,
               const Vec3f* roi_centre_m, PixelLabel only, float voxel_m, const CloudSettings& settings,
-              size_t limit, bool accumulate, VoxelScratch& scratch, size_t& cell_count) {
+              size_t limit, VoxelScratch& scratch, size_t& cell_count) {
   const size_t mask = scratch.cells.size() - 1;
   const float inverse_voxel = 1.0f / voxel_m;
   const float roi2 = settings.roi_radius_m * settings.roi_radius_m;
@@ -39,7 +37,6 @@ bool voxelise(const DepthView& depth, Span<const PixelLabel> labels, const RayTa
         cell = VoxelScratch::Cell{key, {0, 0, 0}, {0, 0, 0}, 0, static_cast<uint32_t>(pixel)};
         scratch.insertion_order[cell_count++] = static_cast<uint32_t>(slot);
       }
-      if (!accumulate) continue;
       cell.sum[0] += p.x();
       cell.sum[1] += p.y();
       cell.sum[2] += p.z();
@@ -85,17 +82,12 @@ void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
   float dynamic_voxel_m = settings.voxel_m;
   float static_voxel_m = settings.voxel_m;
   size_t cell_count = 0;
-  // The passes accumulate (sums and normals) until one fails to fit; from then
-  // on they only count cells to find the edges, and one accumulating pass at
-  // the final edges rebuilds the table exactly as the last passes left it.
-  bool accumulate = true;
   bool fits = false;
   for (int step = 0; step <= settings.max_coarsening && !fits; ++step) {
     clear(scratch);
     cell_count = 0;
     fits = voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kDynamic, dynamic_voxel_m, settings,
-                    capacity / 2, accumulate, scratch, cell_count);
-    if (!fits) accumulate = false;
+                    capacity / 2, scratch, cell_count);
     if (!fits && step < settings.max_coarsening) dynamic_voxel_m *= settings.coarsening_factor;
   }
   // The static points into what is left, coarsened as needed.
@@ -106,21 +98,11 @@ void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
       clear(scratch);
       cell_count = 0;
       voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kDynamic, dynamic_voxel_m, settings, capacity / 2,
-               accumulate, scratch, cell_count);
+               scratch, cell_count);
     }
     static_fits = voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kStatic, static_voxel_m, settings,
-                           capacity, accumulate, scratch, cell_count);
-    if (!static_fits) accumulate = false;
+                           capacity, scratch, cell_count);
     if (!static_fits && step < settings.max_coarsening) static_voxel_m *= settings.coarsening_factor;
-  }
-  if (!accumulate) {
-    // The table the last two passes built (each may be partial, as above).
-    clear(scratch);
-    cell_count = 0;
-    voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kDynamic, dynamic_voxel_m, settings, capacity / 2,
-             true, scratch, cell_count);
-    voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kStatic, static_voxel_m, settings, capacity, true,
-             scratch, cell_count);
   }
   fits = fits && static_fits;
   const float voxel_m = static_voxel_m;
