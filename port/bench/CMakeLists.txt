@@ -4,6 +4,7 @@ add_executable(artseg_bench
   callgrind.cpp
   child_run.cpp
   core_run.cpp
+  cpu_clock.cpp
   floor.cpp
   heap_counter.cpp
   main.cpp

@@ -34,6 +34,8 @@ ChildRun run_cli_estimate(const std::string& artseg_exe, const std::string& reco
   run.wall_ms = 1e3 * (app::monotonic_seconds(nullptr) - start_s);
   run.started = true;
   run.exit_code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
+  const auto ms = [](const timeval& t) { return 1e3 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_usec); };
+  run.cpu_ms = ms(usage.ru_utime) + ms(usage.ru_stime);
   run.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
   return run;
 }

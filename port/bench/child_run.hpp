@@ -1,5 +1,6 @@
 // `artseg estimate RECORDING --out DIR --quiet --no-timing` as a child process:
-// its wall time, exit code and peak resident set (wait4's ru_maxrss).
+// its wall time, CPU time (user + system), exit code and peak resident set
+// (wait4's ru_maxrss).
 #pragma once
 
 #include <string>
@@ -10,6 +11,7 @@ struct ChildRun {
   bool started = false;
   int exit_code = -1;
   double wall_ms = 0.0;
+  double cpu_ms = 0.0;
   double peak_rss_mb = 0.0;
 };
 

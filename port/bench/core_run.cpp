@@ -4,13 +4,13 @@
 
 #include <valgrind/callgrind.h>
 
-#include "app/posix_clock.hpp"
+#include "bench/cpu_clock.hpp"
 #include "bench/heap_counter.hpp"
 
 namespace artseg::bench {
 namespace {
 
-double now_ms() { return 1e3 * app::monotonic_seconds(nullptr); }
+double now_ms() { return cpu_ms(); }
 
 }  // namespace
 
@@ -38,7 +38,7 @@ CoreRun run_core(const LoadedWorkload& workload, const CoreRunOptions& options) 
   artseg_estimator* estimator = nullptr;
   run.create_status = artseg_create(&options.config, &camera, buffer.data(), buffer.size(), &estimator);
   if (run.create_status != ARTSEG_OK) return run;
-  artseg_set_clock(estimator, &app::monotonic_seconds, nullptr);
+  artseg_set_clock(estimator, &cpu_seconds, nullptr);
   artseg_set_background(estimator, workload.recording.background_depth.counts.data(), width);
 
   const size_t frames = workload.frames.size();

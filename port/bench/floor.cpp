@@ -1,6 +1,6 @@
 #include "bench/floor.hpp"
 
-#include "app/posix_clock.hpp"
+#include "bench/cpu_clock.hpp"
 #include "io/png_image.hpp"
 #include "io/recording_paths.hpp"
 #include "io/recording_reader.hpp"
@@ -14,7 +14,7 @@ volatile double g_sink = 0.0;
 
 FloorRun decode_and_backproject(const std::string& dir) {
   FloorRun run;
-  const double start_s = app::monotonic_seconds(nullptr);
+  const double start_ms = cpu_ms();
   const io::RecordingManifest manifest = io::read_manifest(dir);
   const double fx = manifest.camera.fx, fy = manifest.camera.fy;
   const double cx = manifest.camera.cx, cy = manifest.camera.cy;
@@ -37,7 +37,7 @@ FloorRun decode_and_backproject(const std::string& dir) {
     ++run.images;
   }
   g_sink = sum;
-  run.ms = 1e3 * (app::monotonic_seconds(nullptr) - start_s);
+  run.ms = cpu_ms() - start_ms;
   return run;
 }
 

@@ -5,6 +5,7 @@
 
 #include "app/run_estimate.hpp"
 #include "bench/core_run.hpp"
+#include "bench/cpu_clock.hpp"
 #include "bench/floor.hpp"
 #include "bench/heap_counter.hpp"
 
@@ -45,14 +46,15 @@ WorkloadFigures measure_workload(const LoadedWorkload& workload, const MeasureOp
   fig.push_stages = push_breakdown(workload, core.config);
 
   if (!options.end_to_end) return fig;
-  std::vector<double> floor, in_process, cli;
+  std::vector<double> floor, in_process, cli, cli_wall;
   app::EstimateOptions estimate_options;
   for (int rep = 0; rep < options.repetitions; ++rep) {
     floor.push_back(decode_and_backproject(workload.dir).ms);
     const HeapCounts before = heap_counts();
     reset_heap_peak();
+    const double start_ms = cpu_ms();
     const app::EstimateRun run = app::run_estimate(workload.dir, estimate_options);
-    in_process.push_back(run.wall_ms);
+    in_process.push_back(cpu_ms() - start_ms);
     fig.heap_peak_in_process = heap_counts().peak_bytes - before.live_bytes;
     if (!options.artseg_exe.empty()) {
       const ChildRun child = run_cli_estimate(options.artseg_exe, workload.dir, options.out_dir);
@@ -61,7 +63,8 @@ WorkloadFigures measure_workload(const LoadedWorkload& workload, const MeasureOp
       } else {
         // Exit 0 = ok; otherwise the estimator's failure (the same as the core's status).
         fig.cli_status = child.exit_code == 0 ? "ok" : "exit " + std::to_string(child.exit_code);
-        cli.push_back(child.wall_ms);
+        cli.push_back(child.cpu_ms);
+        cli_wall.push_back(child.wall_ms);
         fig.cli_peak_rss_mb = std::max(fig.cli_peak_rss_mb, child.peak_rss_mb);
       }
     }
@@ -69,6 +72,7 @@ WorkloadFigures measure_workload(const LoadedWorkload& workload, const MeasureOp
   fig.floor_ms = summarize(floor);
   fig.in_process_ms = summarize(in_process);
   fig.cli_ms = summarize(cli);
+  fig.cli_wall_ms = summarize(cli_wall);
   if (fig.floor_ms.median > 0.0) {
     fig.ratio_in_process = fig.in_process_ms.median / fig.floor_ms.median;
     fig.ratio_cli = fig.cli_ms.median / fig.floor_ms.median;

@@ -26,7 +26,8 @@ struct WorkloadFigures {
   std::map<std::string, Summary> stage_ms;  // estimate stages, push per frame, masks, totals
   PushBreakdown push_stages;
   // End to end (30-frame workloads).
-  Summary floor_ms, in_process_ms, cli_ms;
+  // CPU time (the CLI child's user + system); cli_wall_ms for reference.
+  Summary floor_ms, in_process_ms, cli_ms, cli_wall_ms;
   double ratio_in_process = 0.0, ratio_cli = 0.0;  // medians over the floor's median
   std::string cli_status;                           // "ok" or why not
   double cli_peak_rss_mb = 0.0;

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "app/posix_clock.hpp"
+#include "bench/cpu_clock.hpp"
 #include "bench/core_run.hpp"
 #include "bench/stats.hpp"
 #include "cloud/frame_cloud.hpp"
@@ -17,7 +17,7 @@
 namespace artseg::bench {
 namespace {
 
-double now_ms() { return 1e3 * app::monotonic_seconds(nullptr); }
+double now_ms() { return cpu_ms(); }
 
 geometry::PinholeCamera pinhole(const artseg_camera_t& c) {
   geometry::PinholeCamera p;

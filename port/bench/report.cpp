@@ -40,7 +40,7 @@ nlohmann::json summary_json(const Summary& s) {
 }  // namespace
 
 std::string format_table(const std::vector<WorkloadFigures>& figures, int repetitions) {
-  std::string out = line("artseg_bench: one thread, %d repetitions; ms as median [min max]", repetitions);
+  std::string out = line("artseg_bench: one thread, %d repetitions; CPU ms as median [min max]", repetitions);
   const char* stage_rows[][2] = {{"push_per_frame", "push_frame, per frame"},
                                  {"push_max", "push_frame, slowest"},
                                  {"push_labels_per_frame", "  labels (C API timing)"},
@@ -69,8 +69,9 @@ std::string format_table(const std::vector<WorkloadFigures>& figures, int repeti
       out += line("  end to end, in process         %s  = %.2fx floor", spread(f.in_process_ms).c_str(),
                   f.ratio_in_process);
       if (f.cli_ms.n > 0) {
-        out += line("  end to end, `artseg estimate`  %s  = %.2fx floor (%s), peak RSS %.1f MB",
-                    spread(f.cli_ms).c_str(), f.ratio_cli, f.cli_status.c_str(), f.cli_peak_rss_mb);
+        out += line("  end to end, `artseg estimate`  %s  = %.2fx floor (%s), peak RSS %.1f MB, wall %.0f ms",
+                    spread(f.cli_ms).c_str(), f.ratio_cli, f.cli_status.c_str(), f.cli_peak_rss_mb,
+                    f.cli_wall_ms.median);
       }
       out += line("  heap peak of run_estimate      %.1f MB", static_cast<double>(f.heap_peak_in_process) / kMb);
     }
@@ -107,6 +108,7 @@ nlohmann::json figures_json(const std::vector<WorkloadFigures>& figures, const s
   nlohmann::json j;
   j["format"] = "artseg-bench/1";
   j["repetitions"] = repetitions;
+  j["clock"] = "thread CPU time (CLI child: user + system)";
   j["workloads"] = nlohmann::json::array();
   for (const WorkloadFigures& f : figures) {
     nlohmann::json w;
@@ -128,7 +130,8 @@ nlohmann::json figures_json(const std::vector<WorkloadFigures>& figures, const s
     if (f.floor_ms.n > 0) {
       w["end_to_end"] = {{"floor_ms", summary_json(f.floor_ms)},
                          {"in_process_ms", summary_json(f.in_process_ms)},
-                         {"cli_ms", summary_json(f.cli_ms)},
+                         {"cli_cpu_ms", summary_json(f.cli_ms)},
+                         {"cli_wall_ms", summary_json(f.cli_wall_ms)},
                          {"ratio_in_process", f.ratio_in_process},
                          {"ratio_cli", f.ratio_cli},
                          {"cli_status", f.cli_status},
