@@ -5,6 +5,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "app/posix_clock.hpp"
@@ -28,15 +31,30 @@ ChildRun run_cli_estimate(const std::string& artseg_exe, const std::string& reco
     execv(argv[0], argv.data());
     _exit(127);
   }
+  // ru_maxrss would include the benchmark's own pages, which the forked child
+  // holds until exec: the child's peak is sampled from /proc/<pid>/status
+  // VmHWM (monotonic) every few milliseconds until it exits.
+  const std::string status_path = "/proc/" + std::to_string(pid) + "/status";
   int wstatus = 0;
   struct rusage usage {};
-  if (wait4(pid, &wstatus, 0, &usage) != pid) return run;
+  double peak_kib = 0.0;
+  for (;;) {
+    const pid_t done = wait4(pid, &wstatus, WNOHANG, &usage);
+    if (done == pid) break;
+    if (done < 0) return run;
+    std::ifstream status(status_path);
+    std::string line;
+    while (std::getline(status, line)) {
+      if (line.rfind("VmHWM:", 0) == 0) peak_kib = std::max(peak_kib, std::stod(line.substr(6)));
+    }
+    usleep(2000);
+  }
   run.wall_ms = 1e3 * (app::monotonic_seconds(nullptr) - start_s);
   run.started = true;
   run.exit_code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
   const auto ms = [](const timeval& t) { return 1e3 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_usec); };
   run.cpu_ms = ms(usage.ru_utime) + ms(usage.ru_stime);
-  run.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
+  run.peak_rss_mb = peak_kib / 1024.0;
   return run;
 }
 

@@ -1,6 +1,6 @@
 // `artseg estimate RECORDING --out DIR --quiet --no-timing` as a child process:
-// its wall time, CPU time (user + system), exit code and peak resident set
-// (wait4's ru_maxrss).
+// its wall time, CPU time (user + system, from wait4), exit code and peak
+// resident set (VmHWM sampled while it runs).
 #pragma once
 
 #include <string>
