@@ -272,15 +272,22 @@ size_t Estimator::segment_pass(const segment::CandidateSettings& candidates, con
                                                                               : settings_.segment_min_state_rad;
   // What each used frame saw (for the visibility test of the candidates), and
   // its hand moved back to the reference (the part is attached to the hand).
+  // At most 15 frames x 22 points: on the stack.
   std::array<segment::FrameImage, align::kMaxAlignFrames> images{};
-  std::array<Eigen::Vector3f, align::kMaxAlignFrames> hands_ref_m{};
+  std::array<Eigen::Vector3f, align::kMaxAlignFrames*(track::kHandKeypoints + 1)> hands_ref_m{};
   size_t hand_count = 0;
   for (int f = 1; f < joint.frame_count; ++f) {
     const Slot& slot = slots_[static_cast<size_t>(solution_.align_slot[static_cast<size_t>(f)])];
     images[static_cast<size_t>(f)].depth = view_of(slot.depth.data(), static_cast<size_t>(camera_.width));
     if (slot.has_person_mask) images[static_cast<size_t>(f)].person_bits = slot.person_bits;
     if (slot.hand.detected) {
-      hands_ref_m[hand_count++] = joint.motion_b_from_a(f, 0).apply(slot.hand.centroid_m).cast<float>();
+      // Its centroid and its keypoints: the centroid sits in front of the
+      // handle (the wrist is nearer the camera), the fingertips touch it.
+      const geometry::RigidMotion back = joint.motion_b_from_a(f, 0);
+      hands_ref_m[hand_count++] = back.apply(slot.hand.centroid_m).cast<float>();
+      for (size_t l = 0; l < static_cast<size_t>(track::kHandKeypoints); ++l) {
+        if (slot.hand.valid[l]) hands_ref_m[hand_count++] = back.apply(slot.hand.keypoints_m[l]).cast<float>();
+      }
     }
   }
   const segment::Visibility visibility{&camera_, Span<const segment::FrameImage>(

@@ -23,8 +23,8 @@ struct ClusterScratch {
 
 // Keeps, among the points with flags[k] == 1, those in clusters of at least
 // min_points that come within attach_distance of one of hands_ref_m (the hand
-// of each used frame moved back to the reference: one frame's hand, or its
-// state, may be off; the part is attached to the hand in all of them). flags is
+// points of each used frame moved back to the reference: one frame's hand, or
+// its state, may be off; the part is attached to the hand in all of them). flags is
 // rewritten to 1 for kept points, 0 otherwise. Returns the kept count.
 size_t select_attached_clusters(const cloud::FrameCloud& reference, Span<const Eigen::Vector3f> hands_ref_m,
                                 const ClusterSettings& settings, ClusterScratch scratch,
