@@ -5,7 +5,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
-#include "fit/random.hpp"
+#include "fit/ransac.hpp"
+#include "fit/robust_problem.hpp"
 #include "geometry/unit_vector.hpp"
 
 namespace artseg::fit {
@@ -16,44 +17,31 @@ namespace {
 // are collinear for the circumcircle.
 constexpr double kCollinearSine = 1e-6;
 
-struct CircleProblem {
-  using Params = Circle3;
-  const Vec3* points;
-  const uint8_t* mask;
-  size_t n;
-  solve::RobustLoss loss;
-
-  int dim() const { return 6; }
-  void evaluate(const Params& circle, solve::Linearization& lin) const {
-    for (size_t i = 0; i < n; ++i) {
-      if (mask != nullptr && mask[i] == 0) continue;
-      const CircleResidual r = circle_residual(circle, points[i]);
-      if (lin.with_jacobian()) {
-        lin.add_dense<2, 6>(r.residual, r.jacobian, loss);
-      } else {
-        lin.add_cost<2>(r.residual, loss);
-      }
-    }
-  }
-  Params plus(const Params& circle, const solve::ParamVector& delta) const {
-    return circle_plus(circle, delta.head<6>());
-  }
-};
-
 bool finite_circle(const Circle3& c) {
   return c.centre.allFinite() && c.normal.allFinite() && std::isfinite(c.radius_m);
 }
 
-double masked_cost(const Vec3* points, const uint8_t* mask, size_t n, const Circle3& circle,
-                   const solve::RobustLoss& loss) {
-  double cost = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    if (mask != nullptr && mask[i] == 0) continue;
-    const double d = circle_distance(circle, points[i]);
-    cost += 0.5 * loss.evaluate(d * d).rho;
+// The circle for the shared RANSAC driver (fit/ransac.hpp).
+struct CircleModel {
+  using Shape = Circle3;
+  static constexpr size_t kSampleSize = 3;
+  static constexpr uint64_t kStream = kCircleRansacStream;
+  static constexpr int kDim = 6;
+  static constexpr int kResidualDim = 2;
+  static CircleResidual residual(const Circle3& circle, const Vec3& p) { return circle_residual(circle, p); }
+  static Circle3 plus(const Circle3& circle, const CircleDelta& delta) { return circle_plus(circle, delta); }
+  bool through(const Vec3* sample, Circle3* circle) const {
+    return circle_through(sample[0], sample[1], sample[2], circle) == FitStatus::kOk;
   }
-  return cost;
-}
+  double squared_distance(const Circle3& circle, const Vec3& p) const {
+    const double d = circle_distance(circle, p);
+    return d * d;
+  }
+  solve::LmResult refine(const Vec3* points, size_t n, double loss_scale_m, Circle3* circle) const {
+    return refine_circle(points, nullptr, n, loss_scale_m, circle);
+  }
+  bool finite(const Circle3& circle) const { return finite_circle(circle); }
+};
 
 }  // namespace
 
@@ -114,84 +102,17 @@ FitStatus circle_through(const Vec3& a, const Vec3& b, const Vec3& c, Circle3* c
 
 size_t mark_circle_inliers(const Vec3* points, size_t n, const Circle3& circle,
                            double distance_m, uint8_t* inlier_mask, double* rms_m) {
-  size_t count = 0;
-  double sum_sq = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    const double dist = circle_distance(circle, points[i]);
-    const bool inlier = dist <= distance_m;
-    inlier_mask[i] = inlier ? 1 : 0;
-    if (inlier) {
-      ++count;
-      sum_sq += dist * dist;
-    }
-  }
-  if (rms_m != nullptr) *rms_m = count > 0 ? std::sqrt(sum_sq / static_cast<double>(count)) : 0.0;
-  return count;
+  return mark_inliers(CircleModel{}, points, n, circle, distance_m, inlier_mask, rms_m);
 }
 
 CircleFit ransac_circle(const Vec3* points, size_t n, const RansacSettings& settings,
                         double loss_scale_m, uint8_t* inlier_mask) {
-  CircleFit fit;
-  if (n < 3) {
-    fit.status = FitStatus::kTooFewPoints;
-    return fit;
-  }
-  Rng rng(settings.seed, kCircleRansacStream);
-  const double stop_count = settings.stop_inlier_fraction * static_cast<double>(n);
-  const solve::RobustLoss loss = solve::RobustLoss::cauchy(loss_scale_m);
-  size_t best_count = 0;
-  double best_sum_sq = 0.0;
-  double best_robust_cost = 0.0;
-  bool found = false;
-  for (uint32_t iter = 0; iter < settings.iterations; ++iter) {
-    // Three distinct indices, uniformly.
-    const size_t i = rng.below(n);
-    size_t j = rng.below(n - 1);
-    if (j >= i) ++j;
-    size_t k = rng.below(n - 2);
-    const size_t lo = i < j ? i : j;
-    const size_t hi = i < j ? j : i;
-    if (k >= lo) ++k;
-    if (k >= hi) ++k;
-    Circle3 hypothesis;
-    if (circle_through(points[i], points[j], points[k], &hypothesis) != FitStatus::kOk) continue;
-    size_t count = 0;
-    double sum_sq = 0.0;
-    double robust_cost = 0.0;
-    for (size_t m = 0; m < n; ++m) {
-      const double d = circle_distance(hypothesis, points[m]);
-      robust_cost += 0.5 * loss.evaluate(d * d).rho;
-      if (d <= settings.inlier_distance_m) {
-        ++count;
-        sum_sq += d * d;
-      }
-    }
-    if (!found || count > best_count || (count == best_count && sum_sq < best_sum_sq)) {
-      best_count = count;
-      best_sum_sq = sum_sq;
-      fit.circle = hypothesis;
-    }
-    if (!found || robust_cost < best_robust_cost) {
-      best_robust_cost = robust_cost;
-      fit.robust_hypothesis = hypothesis;
-    }
-    found = true;
-    if (static_cast<double>(best_count) >= stop_count) break;
-  }
-  if (!found) {
-    fit.status = FitStatus::kDegenerate;
-    for (size_t m = 0; m < n; ++m) inlier_mask[m] = 0;
-    return fit;
-  }
-  fit.status = FitStatus::kOk;
-  fit.inlier_count = mark_circle_inliers(points, n, fit.circle, settings.inlier_distance_m,
-                                         inlier_mask, &fit.rms_inlier_m);
-  return fit;
+  return ransac_fit(CircleModel{}, &CircleFit::circle, points, n, settings, loss_scale_m, inlier_mask);
 }
 
 solve::LmResult refine_circle(const Vec3* points, const uint8_t* mask, size_t n,
                               double loss_scale_m, Circle3* circle) {
-  const CircleProblem problem{points, mask, n, solve::RobustLoss::cauchy(loss_scale_m)};
+  const RobustProblem<CircleModel> problem{points, mask, n, solve::RobustLoss::cauchy(loss_scale_m)};
   solve::LmOptions options;
   options.termination.max_iterations = 50;
   return solve::solve_levenberg_marquardt(problem, *circle, options);
@@ -246,27 +167,16 @@ CircleFit fit_circle(const Vec3* points, size_t n, const RansacSettings& setting
                      double loss_scale_m, uint8_t* inlier_mask) {
   CircleFit fit = ransac_circle(points, n, settings, loss_scale_m, inlier_mask);
   if (fit.status != FitStatus::kOk) return fit;
-  const solve::RobustLoss loss = solve::RobustLoss::cauchy(loss_scale_m);
-
   Circle3 starts[3] = {fit.circle, fit.robust_hypothesis, fit.circle};
   int start_count = 2;
   if (algebraic_circle(points, inlier_mask, n, &starts[2])) start_count = 3;
-  Circle3 best = fit.circle;
-  double best_cost = masked_cost(points, nullptr, n, fit.circle, loss);
-  int iterations = 0;
-  for (int k = 0; k < start_count; ++k) {
-    Circle3 candidate = starts[k];
-    const solve::LmResult lm = refine_circle(points, nullptr, n, loss_scale_m, &candidate);
-    iterations += lm.iterations;
-    if (finite_circle(candidate) && lm.final_cost < best_cost) {
-      best = candidate;
-      best_cost = lm.final_cost;
-    }
-  }
+  Circle3 best;
+  const Refinement refinement =
+      refine_from_starts(CircleModel{}, points, n, loss_scale_m, starts, start_count, &best);
   best.radius_m = std::abs(best.radius_m);
   fit.circle = best;
-  fit.refine_cost = best_cost;
-  fit.refine_iterations = iterations;
+  fit.refine_cost = refinement.cost;
+  fit.refine_iterations = refinement.iterations;
   fit.inlier_count = mark_circle_inliers(points, n, fit.circle, settings.inlier_distance_m,
                                          inlier_mask, &fit.rms_inlier_m);
   return fit;

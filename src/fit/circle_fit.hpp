@@ -50,7 +50,7 @@ struct CircleFit {
   Circle3 robust_hypothesis;
 };
 
-// RANSAC alone: 3-point hypotheses drawn with Rng(seed, kCircleRansacStream).
+// RANSAC alone: 3-point hypotheses drawn with util::Xoshiro256ss(seed, kCircleRansacStream).
 // Keeps the BEST hypothesis (most inliers, ties by lower sum of squared
 // inlier distances), and the one of lowest Cauchy cost with scale
 // loss_scale_m. kDegenerate when every sample was collinear. Needs n >= 3.

@@ -41,7 +41,7 @@ struct LineFit {
   Line3 robust_hypothesis;
 };
 
-// RANSAC alone: 2-point hypotheses drawn with Rng(seed, kLineRansacStream).
+// RANSAC alone: 2-point hypotheses drawn with util::Xoshiro256ss(seed, kLineRansacStream).
 // Keeps the BEST hypothesis (most inliers, ties by lower sum of squared inlier
 // distances), not the last, and the one of lowest Cauchy cost (scale
 // loss_scale_m). Writes the inliers of the returned line into inlier_mask

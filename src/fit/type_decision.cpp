@@ -20,7 +20,8 @@ constexpr double kExtraCircleParams = 2.0;
 
 // The log-odds above are overconfident (the wobble prior is crude): the
 // confidence is logistic(kConfidenceScale * |log-odds|), the scale fitted by
-// log-loss on the tuning tracks (seeds 3..1502 of tests/support/track_sim;
+// log-loss on the tuning tracks (seeds 3..1502 of tests/support/track_sim's
+// first version, before its draws were made portable;
 // confidence bins 0.5-0.6 ... 0.9-1.0 then held 69, 83, 88, 90, 95 % right).
 constexpr double kConfidenceScale = 0.3;
 

@@ -7,6 +7,7 @@
 #include <nanoflann.hpp>
 
 #include "cloud/kd_tree.hpp"
+#include "support/random.hpp"
 
 using artseg::Span;
 using namespace artseg::cloud;
@@ -40,10 +41,23 @@ Neighbor brute_nearest(const std::vector<Vec3f>& points, const Vec3f& q, float m
   return best;
 }
 
+// x, y, z drawn in that order (one draw per statement: argument order is unspecified).
+Vec3f random_vec3f(const artseg::test::Uniform<float>& u, std::mt19937_64& rng) {
+  const float x = u(rng);
+  const float y = u(rng);
+  const float z = u(rng);
+  return Vec3f(x, y, z);
+}
+
 std::vector<Vec3f> random_cloud(std::mt19937_64& rng, size_t n, bool planar) {
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  artseg::test::Uniform<float> u(-1.0f, 1.0f);
   std::vector<Vec3f> pts;
-  for (size_t i = 0; i < n; ++i) pts.emplace_back(u(rng), u(rng), planar ? 2.0f : u(rng) + 2.0f);
+  for (size_t i = 0; i < n; ++i) {
+    const float x = u(rng);  // one draw per statement: argument order is unspecified
+    const float y = u(rng);
+    const float z = planar ? 2.0f : u(rng) + 2.0f;
+    pts.emplace_back(x, y, z);
+  }
   return pts;
 }
 
@@ -63,9 +77,10 @@ TEST_CASE("k-d tree nearest neighbour equals brute force (random and planar clou
   for (size_t n : {1u, 2u, 7u, 8u, 9u, 100u, 1000u, 5000u}) {
     for (bool planar : {false, true}) {
       const Built built(random_cloud(rng, n, planar));
-      std::uniform_real_distribution<float> u(-1.5f, 1.5f);
+      artseg::test::Uniform<float> u(-1.5f, 1.5f);
       for (int q = 0; q < 200; ++q) {
-        const Vec3f query(u(rng), u(rng), 2.0f + u(rng) * (planar ? 0.1f : 1.0f));
+        const Vec3f offset = random_vec3f(u, rng);
+        const Vec3f query(offset.x(), offset.y(), 2.0f + offset.z() * (planar ? 0.1f : 1.0f));
         for (float max_distance : {0.05f, 0.3f, 10.0f}) {
           const Neighbor expected = brute_nearest(built.points, query, max_distance);
           const Neighbor got = built.tree.nearest(query, max_distance);
@@ -80,9 +95,9 @@ TEST_CASE("k-d tree nearest neighbour equals brute force (random and planar clou
 TEST_CASE("k-d tree radius search returns exactly the points within the radius") {
   std::mt19937_64 rng(77);
   const Built built(random_cloud(rng, 3000, false));
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  artseg::test::Uniform<float> u(-1.0f, 1.0f);
   for (int q = 0; q < 100; ++q) {
-    const Vec3f query(u(rng), u(rng), 2.0f + u(rng));
+    const Vec3f query = random_vec3f(u, rng) + Vec3f(0.0f, 0.0f, 2.0f);
     const float radius = 0.15f;
     std::vector<uint32_t> got;
     built.tree.radius_search(query, radius, [&](uint32_t i, float) { got.push_back(i); });
@@ -124,9 +139,9 @@ TEST_CASE("k-d tree agrees with nanoflann on nearest distances") {
       nanoflann::L2_Simple_Adaptor<float, VectorAdaptor>, VectorAdaptor, 3>;
   NanoTree nano(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   nano.buildIndex();
-  std::uniform_real_distribution<float> u(-1.2f, 1.2f);
+  artseg::test::Uniform<float> u(-1.2f, 1.2f);
   for (int q = 0; q < 500; ++q) {
-    const Vec3f query(u(rng), u(rng), 2.0f + u(rng));
+    const Vec3f query = random_vec3f(u, rng) + Vec3f(0.0f, 0.0f, 2.0f);
     unsigned int nano_index = 0;  // nanoflann 1.4 indexes with unsigned int
     float nano_d2 = 0.0f;
     nano.knnSearch(query.data(), 1, &nano_index, &nano_d2);

@@ -15,11 +15,11 @@ namespace artseg::test {
 // n points evenly along a segment of the line, N(0, sigma) per axis.
 inline std::vector<Vec3> noisy_line(const fit::Line3& line, double length_m, size_t n,
                                     double sigma_m, std::mt19937_64& rng) {
-  std::normal_distribution<double> noise(0.0, sigma_m);
+  test::Normal noise(0.0, sigma_m);
   std::vector<Vec3> points;
   for (size_t i = 0; i < n; ++i) {
     const double s = length_m * static_cast<double>(i) / static_cast<double>(n - 1);
-    points.push_back(line.point + s * line.direction + Vec3(noise(rng), noise(rng), noise(rng)));
+    points.push_back(line.point + s * line.direction + test::draw_vec3(noise, rng));
   }
   return points;
 }
@@ -28,14 +28,14 @@ inline std::vector<Vec3> noisy_line(const fit::Line3& line, double length_m, siz
 // circle's tangent_basis first column, counter-clockwise about the normal.
 inline std::vector<Vec3> noisy_arc(const fit::Circle3& circle, double sweep_rad, size_t n,
                                    double sigma_m, std::mt19937_64& rng) {
-  std::normal_distribution<double> noise(0.0, sigma_m);
+  test::Normal noise(0.0, sigma_m);
   const Vec3 e1 = circle.normal.unitOrthogonal();
   const Vec3 e2 = circle.normal.cross(e1);
   std::vector<Vec3> points;
   for (size_t i = 0; i < n; ++i) {
     const double a = sweep_rad * static_cast<double>(i) / static_cast<double>(n - 1);
     points.push_back(circle.centre + circle.radius_m * (std::cos(a) * e1 + std::sin(a) * e2) +
-                     Vec3(noise(rng), noise(rng), noise(rng)));
+                     test::draw_vec3(noise, rng));
   }
   return points;
 }
@@ -48,7 +48,7 @@ inline void add_outliers(std::vector<Vec3>& points, double fraction, const Vec3&
   is_outlier->assign(points.size(), false);
   std::vector<size_t> order(points.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::shuffle(order.begin(), order.end(), rng);
+  test::shuffle(order, rng);
   for (size_t k = 0; k < count; ++k) {
     points[order[k]] = centre + random_vec(rng, box_m);
     (*is_outlier)[order[k]] = true;
@@ -63,9 +63,10 @@ inline void add_jumps(std::vector<Vec3>& points, double fraction, double jump_lo
   is_outlier->assign(points.size(), false);
   std::vector<size_t> order(points.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::shuffle(order.begin(), order.end(), rng);
+  test::shuffle(order, rng);
   for (size_t k = 0; k < count; ++k) {
-    points[order[k]] += random_uniform(rng, jump_lo, jump_hi) * random_unit(rng);
+    const double jump_m = random_uniform(rng, jump_lo, jump_hi);  // then the direction
+    points[order[k]] += jump_m * random_unit(rng);
     (*is_outlier)[order[k]] = true;
   }
 }

@@ -113,9 +113,9 @@ TEST_CASE("artseg_fit_track failure statuses leave the result zeroed") {
   CHECK(artseg_fit_track(nullptr, still.data(), 12, nullptr, &result) == ARTSEG_ERR_DEGENERATE_MOTION);
   CHECK(zeroed(result));
   // A hand that never moves, with 3 mm noise, is no motion either.
-  std::normal_distribution<double> noise(0.0, 0.003);
+  test::Normal noise(0.0, 0.003);
   std::vector<Vec3> jitter;
-  for (int i = 0; i < 25; ++i) jitter.push_back(Vec3(0.1, 0.0, 1.2) + Vec3(noise(rng), noise(rng), noise(rng)));
+  for (int i = 0; i < 25; ++i) jitter.push_back(Vec3(0.1, 0.0, 1.2) + test::draw_vec3(noise, rng));
   CHECK(artseg_fit_track(nullptr, xyz(jitter).data(), jitter.size(), nullptr, &result) ==
         ARTSEG_ERR_DEGENERATE_MOTION);
 

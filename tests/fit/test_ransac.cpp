@@ -8,7 +8,7 @@
 
 #include "fit/circle_fit.hpp"
 #include "fit/line_fit.hpp"
-#include "fit/random.hpp"
+#include "util/random.hpp"
 #include "fit_test_tracks.hpp"
 
 using namespace artseg;
@@ -45,23 +45,28 @@ size_t count_true(const std::vector<uint8_t>& mask) {
 }  // namespace
 
 TEST_CASE("the RNG is deterministic and below() stays in range") {
-  Rng a(42, 1);
-  Rng b(42, 1);
-  Rng c(42, 2);
+  util::Xoshiro256ss a(42, 1);
+  util::Xoshiro256ss b(42, 1);
+  util::Xoshiro256ss c(42, 2);
   bool streams_differ = false;
   for (int i = 0; i < 1000; ++i) {
-    const uint64_t x = a.next();
-    CHECK(x == b.next());
-    streams_differ |= (x != c.next());
-    const size_t k = a.below(7);
-    b.below(7);
+    const uint64_t x = a();
+    CHECK(x == b());
+    streams_differ |= (x != c());
+    const size_t k = util::below(a, 7);
+    util::below(b, 7);
     CHECK(k < 7);
-    const double u = a.uniform01();
-    b.uniform01();
+    const double u = util::uniform01(a);
+    util::uniform01(b);
     CHECK(u >= 0.0);
     CHECK(u < 1.0);
   }
   CHECK(streams_differ);
+}
+
+TEST_CASE("splitmix64 gives SplitMix64's published first outputs for seed 0") {
+  CHECK(util::splitmix64(0) == 0xe220a8397b1dcdafULL);
+  CHECK(util::splitmix64(util::kSplitMixIncrement) == 0x6e789e6aa1b965f4ULL);
 }
 
 TEST_CASE("RANSAC line recovers a noisy line with 30 % outliers across seeds") {
@@ -110,18 +115,13 @@ TEST_CASE("RANSAC circle recovers a noisy arc with 30 % outliers across seeds") 
   }
 }
 
-// Known failure (left visible, [!mayfail]): on aarch64 (qemu) the generated
-// data differ (libstdc++'s distributions use long double, 128-bit there) and
-// for seeds 2 and 12 the fit stops in a local minimum: robust cost 0.00489 vs
-// the optimum 0.00466, centre 6.9 cm off (seed 2); 0.00448 vs 0.00444, 3.8 cm
-// (seed 12). It passes on x86-64. The fit does not always reach the robust
-// optimum; the multi-start refinement needs another start.
-TEST_CASE("with outliers filling the disc the circle fit reaches the robust optimum", "[!mayfail]") {
+TEST_CASE("with outliers filling the disc the circle fit reaches the robust optimum") {
   // Uniform outliers in a box about the centre land near the circle too, so
   // the most-inliers hypothesis of a 5 cm threshold can be a wrong circle
-  // (the authors' criterion). The refinement must still reach the minimum of
-  // the Cauchy cost over all points: the oracle is the refinement started
-  // from the true circle.
+  // (the authors' criterion). The refinement must still reach a minimum of
+  // the Cauchy cost over all points at least as low as the oracle's: the
+  // refinement started from the true circle.
+  int lower_minimum = 0;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     std::mt19937_64 rng(seed + 1000);
     const Circle3 truth{Vec3(0.1, 0.0, 2.0) + test::random_vec(rng, 0.3), test::random_unit(rng),
@@ -134,11 +134,21 @@ TEST_CASE("with outliers filling the disc the circle fit reaches the robust opti
         fit_circle(points.data(), points.size(), default_settings(seed), 0.01, mask.data());
     Circle3 oracle = truth;
     const solve::LmResult lm = refine_circle(points.data(), nullptr, points.size(), 0.01, &oracle);
-    INFO("seed " << seed);
+    INFO("seed " << seed << ": robust cost " << fit.refine_cost << ", from the true circle "
+                  << lm.final_cost);
     REQUIRE(fit.status == FitStatus::kOk);
     CHECK(fit.refine_cost <= lm.final_cost * (1.0 + 1e-6));
-    CHECK((fit.circle.centre - oracle.centre).norm() < 1e-3);
+    // The same minimum as the oracle's, or a lower one (then the minimum next
+    // to the true circle is only local: seeds 1, 10 and 17 here, costs lower
+    // by 0.4 to 1.1 %, centres 2.7 to 3.7 cm apart).
+    if (fit.refine_cost >= lm.final_cost * (1.0 - 1e-6)) {
+      CHECK((fit.circle.centre - oracle.centre).norm() < 1e-3);
+    } else {
+      ++lower_minimum;
+    }
   }
+  WARN("fits that found a lower robust minimum than the one next to the true circle: "
+       << lower_minimum << " of 20");
 }
 
 TEST_CASE("RANSAC keeps the best hypothesis, not the last") {
@@ -149,29 +159,35 @@ TEST_CASE("RANSAC keeps the best hypothesis, not the last") {
   std::vector<Vec3> points = test::noisy_line(truth, 0.3, 20, 0.004, rng);
   std::vector<bool> is_outlier;
   test::add_outliers(points, 0.45, Vec3(0.15, 0, 1), 0.4, rng, &is_outlier);
-  RansacSettings settings = default_settings(5);
-  settings.stop_inlier_fraction = 1.0;  // no early stop
-  settings.iterations = 50;
-  std::vector<uint8_t> mask(points.size());
-  const LineFit fit = ransac_line(points.data(), points.size(), settings, 0.01, mask.data());
-  REQUIRE(fit.status == FitStatus::kOk);
+  // The test only proves something when the last hypothesis is worse than
+  // the best: take the first RANSAC seed from 5 on where it is.
+  bool discriminating = false;
+  for (uint64_t seed = 5; seed < 25 && !discriminating; ++seed) {
+    RansacSettings settings = default_settings(seed);
+    settings.stop_inlier_fraction = 1.0;  // no early stop
+    settings.iterations = 50;
+    std::vector<uint8_t> mask(points.size());
+    const LineFit fit = ransac_line(points.data(), points.size(), settings, 0.01, mask.data());
+    REQUIRE(fit.status == FitStatus::kOk);
 
-  Rng replay(settings.seed, kLineRansacStream);
-  const size_t n = points.size();
-  size_t max_count = 0;
-  size_t last_count = 0;
-  for (uint32_t it = 0; it < settings.iterations; ++it) {
-    const size_t i = replay.below(n);
-    size_t j = replay.below(n - 1);
-    if (j >= i) ++j;
-    const Line3 h{points[i], (points[j] - points[i]).normalized()};
-    std::vector<uint8_t> m(n);
-    last_count = mark_line_inliers(points.data(), n, h, settings.inlier_distance_m, m.data(), nullptr);
-    max_count = std::max(max_count, last_count);
+    util::Xoshiro256ss replay(settings.seed, kLineRansacStream);
+    const size_t n = points.size();
+    size_t max_count = 0;
+    size_t last_count = 0;
+    for (uint32_t it = 0; it < settings.iterations; ++it) {
+      const size_t i = util::below(replay, n);
+      size_t j = util::below(replay, n - 1);
+      if (j >= i) ++j;
+      const Line3 h{points[i], (points[j] - points[i]).normalized()};
+      std::vector<uint8_t> m(n);
+      last_count = mark_line_inliers(points.data(), n, h, settings.inlier_distance_m, m.data(), nullptr);
+      max_count = std::max(max_count, last_count);
+    }
+    INFO("RANSAC seed " << seed);
+    CHECK(fit.inlier_count == max_count);
+    discriminating = last_count < max_count;
   }
-  CHECK(fit.inlier_count == max_count);
-  // The test only proves something when the last hypothesis was worse.
-  CHECK(last_count < max_count);
+  CHECK(discriminating);
 }
 
 TEST_CASE("degenerate inputs get their own fit status") {

@@ -46,9 +46,9 @@ TEST_CASE("swept angle skips outliers by the mask and starts at the first inlier
 
 TEST_CASE("track_extent: a still noisy hand does not move, a pull does, an outlier does not") {
   std::mt19937_64 rng(3);
-  std::normal_distribution<double> noise(0.0, 0.003);
+  test::Normal noise(0.0, 0.003);
   std::vector<Vec3> still;
-  for (int i = 0; i < 30; ++i) still.push_back(Vec3(0.1, 0.2, 1.5) + Vec3(noise(rng), noise(rng), noise(rng)));
+  for (int i = 0; i < 30; ++i) still.push_back(Vec3(0.1, 0.2, 1.5) + test::draw_vec3(noise, rng));
   CHECK(track_extent(still.data(), still.size()) < 0.01);
   still[12] += Vec3(0.3, 0, 0);  // one gross outlier
   CHECK(track_extent(still.data(), still.size()) < 0.01);

@@ -3,8 +3,11 @@
 // Tuning protocol: revolute_bow_scale_m and revolute_min_log_odds were chosen
 // on simulator seeds 3..1502 (500 tracks per kind); every figure below is
 // measured on seeds from 1000000 up, never used in tuning. The simulator was
-// written from the brief's parameters before the decision was tuned and was
-// not changed afterwards.
+// written from the brief's parameters before the decision was tuned; its model
+// was not changed afterwards. Session 2 made its draws portable (one draw
+// per statement, our own distributions): the tracks of a seed changed, the
+// model did not, the decision was not re-tuned and the figures were re-measured
+// (re-tuning the two parameters on the new tuning tracks gained 0.5 %).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -133,11 +136,8 @@ TEST_CASE("the simulator's noise-free door is an exact arc about its true axis")
   }
 }
 
-// Known failure on aarch64 (left visible, [!mayfail]): the simulator's data
-// differ there (libstdc++'s distributions use long double, 128-bit on
-// aarch64), and this 60-track sample gives 80 % against the 85 % bound (85 %
-// on x86-64). The simulator should use portable distributions (next session).
-TEST_CASE("straight pulls whose free circle sweeps more than 30 degrees are prismatic", "[!mayfail]") {
+// Measured (x86-64 and aarch64 alike): 55 of 60 (91.7 %).
+TEST_CASE("straight pulls whose free circle sweeps more than 30 degrees are prismatic") {
   // Find such pulls among held-out drawer tracks: the bare rule fails each of
   // them by construction (checked), ours must type them prismatic.
   const SimSpec spec = SimSpec::of(SimKind::kDrawerPull);
@@ -185,10 +185,12 @@ TEST_CASE("a clean 35-degree door arc is revolute, a clean pull prismatic") {
   }
 }
 
-// KNOWN FAILURE (measured, see the WARN lines in the log): with the
-// simulator's 1-3 cm wobble a 20-degree door of radius <= 1 m bends by at
-// most 1.5 cm, the same as a wobbling straight pull; the decision tuned for
-// balanced accuracy calls most of them prismatic.
+// KNOWN FAILURE (measured, see the WARN lines in the log; x86-64 and aarch64
+// alike): 20-degree doors 19 % revolute (bare rule 41 %), 35-degree doors
+// 75 % (bare rule 82 %). With the simulator's 1-3 cm wobble a 20-degree door
+// of radius <= 1 m bends by at most 1.5 cm, the same as a wobbling straight
+// pull (pulls: median bow 1.2 cm, 95th percentile 2.8 cm on the tuning
+// seeds); the decision tuned for balanced accuracy calls most of them prismatic.
 TEST_CASE("door arcs of 20 and 35 degrees are revolute", "[!shouldfail]") {
   SimSpec door20 = SimSpec::of(SimKind::kDoorArc);
   door20.door_sweep_deg = {20, 20};
@@ -270,8 +272,11 @@ TEST_CASE("type accuracy over held-out realistic tracks, ours vs the bare 30-deg
 }
 
 // KNOWN FAILURE: the project's target of 95 % is not reached on these tracks
-// (measured figure in the WARN of the test above; about 30 % of the doors
-// bend by less than the simulated wobble).
+// (measured 84.0 %: doors 76.7, pulls 90.7, nearly straight 92.0; bare rule
+// 75.5 %). 12 % of the simulated doors have a true sagitta below the pulls'
+// median wobble bow (1.2 cm), 24 % below 2.3 cm; no rule on the track's shape
+// separates those (the hand-orientation cue of ALGORITHM.md stage 2 needs the
+// keypoints, which this API does not get).
 TEST_CASE("type accuracy reaches the project's 95 % target", "[!shouldfail]") {
   const Accuracy acc = measure(kHeldOutSeed + 100000, 300);
   CHECK(acc.balanced(acc.ours) >= 0.95);

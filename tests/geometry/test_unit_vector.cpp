@@ -39,8 +39,9 @@ TEST_CASE("tangent_basis is orthonormal and orthogonal to n, including the optic
 TEST_CASE("unit_plus moves along the sphere by |delta| and unit_minus inverts it") {
   std::mt19937_64 rng(11);
   for (const Vec3& n : test_directions()) {
-    const Vec2 delta(artseg::test::random_uniform(rng, -1.0, 1.0),
-                     artseg::test::random_uniform(rng, -1.0, 1.0));
+    const double d0 = artseg::test::random_uniform(rng, -1.0, 1.0);  // one draw per statement
+    const double d1 = artseg::test::random_uniform(rng, -1.0, 1.0);
+    const Vec2 delta(d0, d1);
     const Vec3 moved = unit_plus(n, delta);
     CHECK(moved.norm() == Approx(1.0).margin(1e-12));
     // The angle between n and moved is |delta| (|delta| < pi here).

@@ -14,6 +14,7 @@
 #include "io/io_error.hpp"
 #include "io/recording.hpp"
 #include "io/result.hpp"
+#include "support/random.hpp"
 
 namespace artseg::test {
 
@@ -55,14 +56,14 @@ std::string io_error_of(F&& f) {
 
 inline io::DepthImage random_depth(std::mt19937_64& rng, int width, int height) {
   io::DepthImage image{width, height, {}};
-  std::uniform_int_distribution<int> counts(0, 65535);
+  test::UniformInt<int> counts(0, 65535);
   for (int k = 0; k < width * height; ++k) image.counts.push_back(static_cast<uint16_t>(counts(rng)));
   return image;
 }
 
 inline io::MaskImage random_mask(std::mt19937_64& rng, int width, int height, bool binary) {
   io::MaskImage image{width, height, {}};
-  std::uniform_int_distribution<int> values(0, 255);
+  test::UniformInt<int> values(0, 255);
   for (int k = 0; k < width * height; ++k) {
     const int value = values(rng);
     image.values.push_back(static_cast<uint8_t>(binary ? (value < 128 ? 0 : 255) : value));
@@ -72,15 +73,15 @@ inline io::MaskImage random_mask(std::mt19937_64& rng, int width, int height, bo
 
 inline io::ColorImage random_color(std::mt19937_64& rng, int width, int height) {
   io::ColorImage image{width, height, {}};
-  std::uniform_int_distribution<int> values(0, 255);
+  test::UniformInt<int> values(0, 255);
   for (int k = 0; k < 3 * width * height; ++k) image.rgb.push_back(static_cast<uint8_t>(values(rng)));
   return image;
 }
 
 inline io::HandKeypoints random_hand(std::mt19937_64& rng) {
   io::HandKeypoints hand;
-  std::uniform_real_distribution<float> pixel(0.0f, 500.0f);
-  std::uniform_real_distribution<float> confidence(0.0f, 1.0f);
+  test::Uniform<float> pixel(0.0f, 500.0f);
+  test::Uniform<float> confidence(0.0f, 1.0f);
   for (size_t k = 0; k < hand.uvc.size(); k += 3) {
     hand.uvc[k] = pixel(rng);
     hand.uvc[k + 1] = pixel(rng);

@@ -34,8 +34,8 @@ Outcome outcome_of(F&& f) {
 }
 
 std::string flip_bytes(std::string text, std::mt19937_64& rng) {
-  std::uniform_int_distribution<size_t> where(0, text.size() - 1);
-  std::uniform_int_distribution<int> byte(0, 255);
+  test::UniformInt<size_t> where(0, text.size() - 1);
+  test::UniformInt<int> byte(0, 255);
   const int flips = 1 + static_cast<int>(where(rng) % 3);
   for (int k = 0; k < flips; ++k) text[where(rng)] = static_cast<char>(byte(rng));
   return text;

@@ -20,7 +20,7 @@ TEST_CASE("recording write/read timing at 512x424", "[.perf]") {
   // Smooth depth (a plane with noise), as a sensor gives: random counts would not compress.
   const auto plane = [&](int offset) {
     io::DepthImage depth{kWidth, kHeight, {}};
-    std::normal_distribution<double> noise(0.0, 3.0);
+    test::Normal noise(0.0, 3.0);
     for (int v = 0; v < kHeight; ++v) {
       for (int u = 0; u < kWidth; ++u) depth.counts.push_back(static_cast<uint16_t>(1500 + offset + u + v + noise(rng)));
     }

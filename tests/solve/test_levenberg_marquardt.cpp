@@ -3,6 +3,7 @@
 #include <random>
 
 #include "solve/lm_test_problems.hpp"
+#include "support/random.hpp"
 
 using namespace artseg::solve;
 using namespace artseg::test;
@@ -26,7 +27,7 @@ TEST_CASE("LM finds the Rosenbrock minimum from the classic start") {
 TEST_CASE("LM solves linear least squares exactly in one accepted step's neighbourhood") {
   LineRegression problem;
   std::mt19937_64 rng(9);
-  std::normal_distribution<double> noise(0.0, 0.01);
+  artseg::test::Normal noise(0.0, 0.01);
   for (int i = 0; i < 50; ++i) {
     const double x = -1.0 + 0.04 * i;
     problem.xs.push_back(x);

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "fit/random.hpp"
+#include "util/random.hpp"
 
 namespace artseg::test {
 
@@ -12,22 +12,31 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kWobbleHarmonics = 3;
 constexpr int kWobbleGridSteps = 200;  // resolution of the amplitude normalisation
 
+// The simulator's draws, one per statement (argument order is unspecified,
+// util/random.hpp): vectors are drawn x, y, z; quaternions w, x, y, z.
 class Draw {
  public:
   explicit Draw(uint64_t seed) : rng_(seed, 0x7ac5) {}
-  double uniform(const SimRange& r) { return r.lo + (r.hi - r.lo) * rng_.uniform01(); }
+  double uniform(const SimRange& r) { return util::uniform(rng_, r.lo, r.hi); }
   size_t integer(const SimRange& r) {  // uniform in [lo, hi]
     const auto lo = static_cast<size_t>(r.lo);
     const auto hi = static_cast<size_t>(r.hi);
-    return lo + rng_.below(hi - lo + 1);
+    return lo + util::below(rng_, hi - lo + 1);
   }
-  size_t below(size_t n) { return rng_.below(n); }
-  double normal() {  // Box-Muller
-    const double u1 = 1.0 - rng_.uniform01();  // (0, 1]
-    const double u2 = rng_.uniform01();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+  size_t below(size_t n) { return util::below(rng_, n); }
+  double normal() { return normal_(rng_); }
+  Vec3 normal3() {
+    const double x = normal();
+    const double y = normal();
+    const double z = normal();
+    return Vec3(x, y, z);
   }
-  Vec3 normal3() { return Vec3(normal(), normal(), normal()); }
+  Vec3 uniform3(const SimRange& r) {
+    const double x = uniform(r);
+    const double y = uniform(r);
+    const double z = uniform(r);
+    return Vec3(x, y, z);
+  }
   Vec3 unit3() {
     Vec3 v;
     do {
@@ -35,14 +44,17 @@ class Draw {
     } while (v.norm() < 1e-6);
     return v.normalized();
   }
-  Mat3 rotation() {
-    Eigen::Quaterniond q(normal(), normal(), normal(), normal());
+  Mat3 rotation() {  // uniform: a normalised 4-D Gaussian quaternion
+    const double w = normal();
+    const Vec3 xyz = normal3();
+    Eigen::Quaterniond q(w, xyz.x(), xyz.y(), xyz.z());
     q.normalize();
     return q.toRotationMatrix();
   }
 
  private:
-  fit::Rng rng_;
+  util::Xoshiro256ss rng_;
+  util::StandardNormal normal_;
 };
 
 struct Wobble {
@@ -66,8 +78,7 @@ Wobble draw_wobble(Draw& draw, double max_drift_m) {
   Wobble w;
   for (int k = 0; k < kWobbleHarmonics; ++k) {
     w.amplitude[k] = draw.normal3() / static_cast<double>(k + 1);
-    w.phase[k] = Vec3(draw.uniform({0, 2 * kPi}), draw.uniform({0, 2 * kPi}),
-                      draw.uniform({0, 2 * kPi}));
+    w.phase[k] = draw.uniform3({0, 2 * kPi});
   }
   double max_norm = 0.0;
   for (int i = 0; i <= kWobbleGridSteps; ++i) {
@@ -145,7 +156,10 @@ SimTrack simulate_track(const SimSpec& spec, uint64_t seed) {
   const Wobble wobble = draw_wobble(draw, track.wobble_m);
 
   const Mat3 R_cam_obj = draw.rotation();
-  const Vec3 t_cam_obj(draw.uniform({-0.5, 0.5}), draw.uniform({-0.5, 0.5}), draw.uniform({1.0, 3.0}));
+  const double x_cam_m = draw.uniform({-0.5, 0.5});
+  const double y_cam_m = draw.uniform({-0.5, 0.5});
+  const double z_cam_m = draw.uniform({1.0, 3.0});
+  const Vec3 t_cam_obj(x_cam_m, y_cam_m, z_cam_m);
   if (spec.kind == SimKind::kDoorArc) {
     track.truth = geometry::Joint::revolute(R_cam_obj * Vec3::UnitZ(), t_cam_obj);
   } else {
@@ -168,7 +182,8 @@ SimTrack simulate_track(const SimSpec& spec, uint64_t seed) {
   track.outliers = draw.integer(spec.outliers);
   for (size_t k = 0; k < track.outliers && n > 1; ++k) {
     const size_t i = 1 + draw.below(n - 1);
-    track.points[i] += draw.uniform(spec.outlier_jump_m) * draw.unit3();
+    const double jump_m = draw.uniform(spec.outlier_jump_m);  // then the direction
+    track.points[i] += jump_m * draw.unit3();
     track.is_outlier[i] = true;
   }
   return track;

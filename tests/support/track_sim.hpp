@@ -1,7 +1,8 @@
 // A seeded generator of hand / handle trajectories like real ones, for the
 // trajectory-fit tests (ALGORITHM.md stage 2). Every random choice comes from
-// the seed through artseg::fit::Rng (xoshiro256**), so a seed gives the same
-// track on every platform and standard library.
+// the seed through util/random.hpp (xoshiro256**, our own distributions, one
+// draw per statement), so a seed gives the same track on every platform,
+// compiler and standard library.
 //
 // The model (defaults of SimSpec; fixed once the decision was tuned):
 //   samples        10..40 hand positions (uniform integer)
