@@ -10,6 +10,7 @@
 
 #include "artseg/artseg.h"
 #include "support/mini_scene.hpp"
+#include "support/test_scale.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -72,12 +73,15 @@ TEST_CASE("a caller-buffer estimator allocates nothing over a long stream with e
   REQUIRE(artseg_set_background(e, background.data(), camera.width) == ARTSEG_OK);
   artseg_result_t result;
   int estimates_ok = 0;
-  const int pushed = 2000;
+  // 2000 frames (each rendered state held for 50); under the sanitizers 400
+  // (each held for 10), still far more than the estimator keeps.
+  const int pushed = artseg::test::kReducedWork ? 400 : 2000;
+  const int estimate_every = pushed / 4;
   for (int f = 0; f < pushed; ++f) {
-    // A person opening the door slowly: each rendered state is held for 50 frames.
+    // A person opening the door slowly.
     const auto k = static_cast<size_t>(f * distinct / pushed);
     REQUIRE(artseg_push_frame(e, depths[k].data(), camera.width, keypoints[k].data(), nullptr, 0, 0) == ARTSEG_OK);
-    if (f % 500 == 499) {
+    if (f % estimate_every == estimate_every - 1) {
       estimates_ok += artseg_estimate(e, &result) == ARTSEG_OK ? 1 : 0;
       REQUIRE(artseg_frame_mask(e, static_cast<size_t>(f), mask.data(), camera.width) == ARTSEG_OK);
     }
