@@ -40,16 +40,25 @@ inline std::vector<Vec3> noisy_arc(const fit::Circle3& circle, double sweep_rad,
   return points;
 }
 
+// round(fraction * n) distinct positions in [0, n), in a random order (the
+// first ones of a shuffle); is_outlier is reset to n times false.
+inline std::vector<size_t> outlier_positions(size_t n, double fraction, std::mt19937_64& rng,
+                                             std::vector<bool>* is_outlier) {
+  const size_t count = static_cast<size_t>(std::lround(fraction * static_cast<double>(n)));
+  is_outlier->assign(n, false);
+  std::vector<size_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = i;
+  test::shuffle(order, rng);
+  order.resize(count);
+  return order;
+}
+
 // Replaces the given fraction of the points (every k-th, deterministic
 // positions) by uniform points in a box of half-size box_m about centre_m.
 inline void add_outliers(std::vector<Vec3>& points, double fraction, const Vec3& centre,
                          double box_m, std::mt19937_64& rng, std::vector<bool>* is_outlier) {
-  const size_t count = static_cast<size_t>(std::lround(fraction * static_cast<double>(points.size())));
-  is_outlier->assign(points.size(), false);
-  std::vector<size_t> order(points.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  test::shuffle(order, rng);
-  for (size_t k = 0; k < count; ++k) {
+  const std::vector<size_t> order = outlier_positions(points.size(), fraction, rng, is_outlier);
+  for (size_t k = 0; k < order.size(); ++k) {
     points[order[k]] = centre + random_vec(rng, box_m);
     (*is_outlier)[order[k]] = true;
   }
@@ -59,12 +68,8 @@ inline void add_outliers(std::vector<Vec3>& points, double fraction, const Vec3&
 // of jump_lo..jump_hi m in a uniform direction (a detector on the wrong blob).
 inline void add_jumps(std::vector<Vec3>& points, double fraction, double jump_lo, double jump_hi,
                       std::mt19937_64& rng, std::vector<bool>* is_outlier) {
-  const size_t count = static_cast<size_t>(std::lround(fraction * static_cast<double>(points.size())));
-  is_outlier->assign(points.size(), false);
-  std::vector<size_t> order(points.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  test::shuffle(order, rng);
-  for (size_t k = 0; k < count; ++k) {
+  const std::vector<size_t> order = outlier_positions(points.size(), fraction, rng, is_outlier);
+  for (size_t k = 0; k < order.size(); ++k) {
     const double jump_m = random_uniform(rng, jump_lo, jump_hi);  // then the direction
     points[order[k]] += jump_m * random_unit(rng);
     (*is_outlier)[order[k]] = true;

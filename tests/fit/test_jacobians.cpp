@@ -16,6 +16,21 @@ namespace {
 constexpr double kStep = 1e-6;
 constexpr double kTolerance = 1e-7;  // absolute, residuals and entries are O(1)
 
+// The central-difference Jacobian of residual_at(delta) at delta = 0, over
+// the kDim unit steps of the tangent update.
+template <int kRows, int kDim, class ResidualAt>
+Eigen::Matrix<double, kRows, kDim> central_differences(const ResidualAt& residual_at) {
+  Eigen::Matrix<double, kRows, kDim> numeric;
+  for (int k = 0; k < kDim; ++k) {
+    Eigen::Matrix<double, kDim, 1> delta = Eigen::Matrix<double, kDim, 1>::Zero();
+    delta(k) = kStep;
+    const Eigen::Matrix<double, kRows, 1> plus = residual_at(delta);
+    const Eigen::Matrix<double, kRows, 1> minus = residual_at(-delta);
+    numeric.col(k) = (plus - minus) / (2.0 * kStep);
+  }
+  return numeric;
+}
+
 }  // namespace
 
 TEST_CASE("line residual Jacobian matches central differences") {
@@ -26,14 +41,8 @@ TEST_CASE("line residual Jacobian matches central differences") {
     const Vec3 p = test::random_vec(rng, 2.0);
     const LineResidual analytic = line_residual(line, p);
     CHECK(analytic.residual.norm() == Approx(line_distance(line, p)).margin(1e-12));
-    Eigen::Matrix<double, 3, 4> numeric;
-    for (int k = 0; k < 4; ++k) {
-      LineDelta delta = LineDelta::Zero();
-      delta(k) = kStep;
-      const Vec3 plus = line_residual(line_plus(line, delta), p).residual;
-      const Vec3 minus = line_residual(line_plus(line, -delta), p).residual;
-      numeric.col(k) = (plus - minus) / (2.0 * kStep);
-    }
+    const Eigen::Matrix<double, 3, 4> numeric = central_differences<3, 4>(
+        [&](const LineDelta& delta) { return line_residual(line_plus(line, delta), p).residual; });
     INFO("trial " << trial << "\nanalytic\n" << analytic.jacobian << "\nnumeric\n" << numeric);
     CHECK((analytic.jacobian - numeric).cwiseAbs().maxCoeff() < kTolerance);
   }
@@ -48,14 +57,8 @@ TEST_CASE("circle residual Jacobian matches central differences") {
     const Vec3 p = test::random_vec(rng, 2.0);
     const CircleResidual analytic = circle_residual(circle, p);
     CHECK(analytic.residual.norm() == Approx(circle_distance(circle, p)).margin(1e-12));
-    Eigen::Matrix<double, 2, 6> numeric;
-    for (int k = 0; k < 6; ++k) {
-      CircleDelta delta = CircleDelta::Zero();
-      delta(k) = kStep;
-      const Eigen::Vector2d plus = circle_residual(circle_plus(circle, delta), p).residual;
-      const Eigen::Vector2d minus = circle_residual(circle_plus(circle, -delta), p).residual;
-      numeric.col(k) = (plus - minus) / (2.0 * kStep);
-    }
+    const Eigen::Matrix<double, 2, 6> numeric = central_differences<2, 6>(
+        [&](const CircleDelta& delta) { return circle_residual(circle_plus(circle, delta), p).residual; });
     INFO("trial " << trial << "\nanalytic\n" << analytic.jacobian << "\nnumeric\n" << numeric);
     CHECK((analytic.jacobian - numeric).cwiseAbs().maxCoeff() < kTolerance);
   }

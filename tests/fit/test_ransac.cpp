@@ -38,6 +38,12 @@ RansacSettings default_settings(uint64_t seed) {
   return s;
 }
 
+// A circle near (0.1, 0, 2) m, any orientation, radius 0.3-0.9 m.
+Circle3 random_circle(std::mt19937_64& rng) {
+  return Circle3{Vec3(0.1, 0.0, 2.0) + test::random_vec(rng, 0.3), test::random_unit(rng),
+                 test::random_uniform(rng, 0.3, 0.9)};
+}
+
 size_t count_true(const std::vector<uint8_t>& mask) {
   return static_cast<size_t>(std::count_if(mask.begin(), mask.end(), [](uint8_t m) { return m != 0; }));
 }
@@ -95,8 +101,7 @@ TEST_CASE("RANSAC line recovers a noisy line with 30 % outliers across seeds") {
 TEST_CASE("RANSAC circle recovers a noisy arc with 30 % outliers across seeds") {
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     std::mt19937_64 rng(seed + 1000);
-    const Circle3 truth{Vec3(0.1, 0.0, 2.0) + test::random_vec(rng, 0.3), test::random_unit(rng),
-                        test::random_uniform(rng, 0.3, 0.9)};
+    const Circle3 truth = random_circle(rng);
     std::vector<Vec3> points = test::noisy_arc(truth, 120.0 * kDegToRad, 40, 0.005, rng);
     std::vector<bool> is_outlier;
     test::add_jumps(points, 0.3, 0.1, 0.4, rng, &is_outlier);
@@ -124,8 +129,7 @@ TEST_CASE("with outliers filling the disc the circle fit reaches the robust opti
   int lower_minimum = 0;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     std::mt19937_64 rng(seed + 1000);
-    const Circle3 truth{Vec3(0.1, 0.0, 2.0) + test::random_vec(rng, 0.3), test::random_unit(rng),
-                        test::random_uniform(rng, 0.3, 0.9)};
+    const Circle3 truth = random_circle(rng);
     std::vector<Vec3> points = test::noisy_arc(truth, 100.0 * kDegToRad, 40, 0.005, rng);
     std::vector<bool> is_outlier;
     test::add_outliers(points, 0.3, truth.centre, truth.radius_m, rng, &is_outlier);
