@@ -73,10 +73,12 @@ TEST_CASE("a caller-buffer estimator allocates nothing over a long stream with e
   REQUIRE(artseg_set_background(e, background.data(), camera.width) == ARTSEG_OK);
   artseg_result_t result;
   int estimates_ok = 0;
-  // 2000 frames (each rendered state held for 50); under the sanitizers 400
-  // (each held for 10), still far more than the estimator keeps.
+  // 2000 frames (each rendered state held for 50) with 4 estimates; under the
+  // sanitizers 400 frames (each held for 10), still far more than the
+  // estimator keeps, with 2 estimates (one mid-stream, one at the end).
   const int pushed = artseg::test::kReducedWork ? 400 : 2000;
-  const int estimate_every = pushed / 4;
+  const int estimates = artseg::test::kReducedWork ? 2 : 4;
+  const int estimate_every = pushed / estimates;
   for (int f = 0; f < pushed; ++f) {
     // A person opening the door slowly.
     const auto k = static_cast<size_t>(f * distinct / pushed);
@@ -89,6 +91,6 @@ TEST_CASE("a caller-buffer estimator allocates nothing over a long stream with e
   g_counting = false;
   artseg_destroy(e);
   CHECK(g_allocations.load() == 0);
-  CHECK(estimates_ok == 4);
+  CHECK(estimates_ok == estimates);
   CHECK(artseg_frame_count(nullptr) == 0);
 }
