@@ -10,6 +10,7 @@
 
 #include "artseg/artseg.h"
 #include "support/mini_scene.hpp"
+#include "support/test_scale.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -72,12 +73,17 @@ TEST_CASE("a caller-buffer estimator allocates nothing over a long stream with e
   REQUIRE(artseg_set_background(e, background.data(), camera.width) == ARTSEG_OK);
   artseg_result_t result;
   int estimates_ok = 0;
-  const int pushed = 2000;
+  // 2000 frames (each rendered state held for 50) with 4 estimates; under the
+  // sanitizers 400 frames (each held for 10), still far more than the
+  // estimator keeps, with 2 estimates (one mid-stream, one at the end).
+  const int pushed = artseg::test::kReducedWork ? 400 : 2000;
+  const int estimates = artseg::test::kReducedWork ? 2 : 4;
+  const int estimate_every = pushed / estimates;
   for (int f = 0; f < pushed; ++f) {
-    // A person opening the door slowly: each rendered state is held for 50 frames.
+    // A person opening the door slowly.
     const auto k = static_cast<size_t>(f * distinct / pushed);
     REQUIRE(artseg_push_frame(e, depths[k].data(), camera.width, keypoints[k].data(), nullptr, 0, 0) == ARTSEG_OK);
-    if (f % 500 == 499) {
+    if (f % estimate_every == estimate_every - 1) {
       estimates_ok += artseg_estimate(e, &result) == ARTSEG_OK ? 1 : 0;
       REQUIRE(artseg_frame_mask(e, static_cast<size_t>(f), mask.data(), camera.width) == ARTSEG_OK);
     }
@@ -85,6 +91,6 @@ TEST_CASE("a caller-buffer estimator allocates nothing over a long stream with e
   g_counting = false;
   artseg_destroy(e);
   CHECK(g_allocations.load() == 0);
-  CHECK(estimates_ok == 4);
+  CHECK(estimates_ok == estimates);
   CHECK(artseg_frame_count(nullptr) == 0);
 }
