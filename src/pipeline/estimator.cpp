@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include <Eigen/Eigenvalues>
 
@@ -485,12 +486,14 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   solution_.part_box = segment::part_bounds(background_cloud_, part_flags_.first(background_cloud_.count),
                                             static_cast<float>(settings_.candidates.tau_m));
   fill_states(joint);
-  double low = 0.0, high = 0.0;
+  // The range of the states of the pushed frames (fill_states gave each one).
+  double low = std::numeric_limits<double>::infinity(), high = -low;
   for (size_t k = 0; k < record_count_; ++k) {
     if (!records_[k].state_valid) continue;
     low = std::min(low, records_[k].state);
     high = std::max(high, records_[k].state);
   }
+  if (!(low <= high)) low = high = 0.0;
   result.range[0] = low;
   result.range[1] = high;
   return ARTSEG_OK;

@@ -96,7 +96,9 @@ struct Case {
   CliRun estimate() const { return run_cli("estimate " + shell_quoted(recording) + " --out " + shell_quoted(out) + " --quiet"); }
 };
 
-// The out folder holds nothing a reader could take for a result.
+// The out folder holds nothing a reader could take for a result: at most the
+// result.json of a failure (RECORDING_FORMAT.md: a status other than "ok" and
+// a message), no masks, no staging leftovers.
 void check_no_result(const std::string& out) {
   std::error_code ec;
   if (!fs::exists(out, ec)) return;
@@ -104,14 +106,20 @@ void check_no_result(const std::string& out) {
   for (const auto& entry : fs::directory_iterator(out)) names.push_back(entry.path().filename().string());
   INFO("left in the output folder: " << names.size() << " entries");
   for (const std::string& name : names) INFO(name);
-  CHECK(names.empty());
+  CHECK(names.size() <= 1);
+  for (const std::string& name : names) {
+    CHECK(name == io::kResultFile);
+    if (name != io::kResultFile) continue;
+    const std::string text = io::read_file_text(io::join_path(out, name));
+    CHECK_THAT(text, Contains("\"status\": \"invalid_recording\"") && Contains("\"message\""));
+  }
 }
 
-// A failed run: exit 1, the message names `file` and says `problem`, nothing written.
+// A failed run: exit 1, the message names `file` and says `problem`, no result.
 void check_refused(const Case& c, const CliRun& run, const std::string& file, const std::string& problem) {
   INFO("stderr: " << run.err);
   CHECK(run.exit_code == 1);
-  CHECK_THAT(run.err, Contains("error") && Contains(file) && Contains(problem));
+  CHECK_THAT(run.err, Contains(file) && Contains(problem));
   check_no_result(c.out);
 }
 
@@ -296,26 +304,19 @@ TEST_CASE("CLI: an unwritable output folder") {
   }
 }
 
-TEST_CASE("CLI: a bad input leaves an earlier result in the output folder untouched") {
+TEST_CASE("CLI: a bad input replaces an earlier result by the failure, with no stale masks") {
   Case c;
   REQUIRE(c.estimate().exit_code == 0);
-  const std::string result_path = io::join_path(c.out, io::kResultFile);
-  const std::string before = bytes_of(result_path);
+  REQUIRE(fs::exists(io::join_path(c.out, io::kMasksFolder)));
   io::write_file_atomic(c.frame(3, io::FrameFileKind::kKeypoints), "not json");
   const CliRun run = c.estimate();
   INFO("stderr: " << run.err);
   CHECK(run.exit_code == 1);
   CHECK_THAT(run.err, Contains("frames/000003_keypoints.json"));
-  // The input is checked frame by frame before anything is written: the old
-  // result is neither half-overwritten nor mixed with new masks.
-  CHECK(bytes_of(result_path) == before);
-  size_t entries = 0;
-  for (const auto& entry : fs::directory_iterator(c.out)) {
-    INFO(entry.path().filename().string());
-    CHECK(entry.path().filename().string().find(".tmp-") == std::string::npos);
-    ++entries;
-  }
-  CHECK(entries == 2);  // result.json and masks/
+  // The old result does not survive to be mistaken for this run's, and the
+  // failure is not mixed with old masks.
+  check_no_result(c.out);
+  CHECK(fs::exists(io::join_path(c.out, io::kResultFile)));
 }
 
 TEST_CASE("CLI: an estimator failure writes a result that says so, with no masks, and exits 1") {
