@@ -75,17 +75,28 @@ Frames make_frames(const std::vector<SurfacePoint>& scene, const Joint& joint,
   return f;
 }
 
+// The drawer scene pulled 20 cm toward the camera in 5 frames, with the true
+// joint and states as the estimate.
+struct DrawerPull {
+  std::vector<SurfacePoint> scene = drawer_scene();
+  Joint joint = Joint::prismatic(Vec3(0, 0, -1));
+  std::vector<double> states = {0.0, 0.05, 0.1, 0.15, 0.2};
+  Frames frames = make_frames(scene, joint, states);
+  JointEstimate estimate;
+  DrawerPull() {
+    estimate.joint = joint;
+    estimate.frame_count = static_cast<int>(states.size());
+    for (size_t k = 0; k < states.size(); ++k) estimate.states_m_or_rad[k] = states[k];
+  }
+};
+
 }  // namespace
 
 TEST_CASE("candidates: the drawer's visible faces, not the wall nor the floor along the pull") {
-  const std::vector<SurfacePoint> scene = drawer_scene();
-  const Joint joint = Joint::prismatic(Vec3(0, 0, -1));
-  const std::vector<double> states = {0.0, 0.05, 0.1, 0.15, 0.2};
-  Frames frames = make_frames(scene, joint, states);
-  JointEstimate estimate;
-  estimate.joint = joint;
-  estimate.frame_count = 5;
-  for (size_t k = 0; k < 5; ++k) estimate.states_m_or_rad[k] = states[k];
+  const DrawerPull pull;
+  const std::vector<SurfacePoint>& scene = pull.scene;
+  const Frames& frames = pull.frames;
+  const JointEstimate& estimate = pull.estimate;
   std::vector<uint8_t> flags(scene.size());
   const size_t count = find_candidates(
       Span<const artseg::cloud::FrameCloud* const>(frames.views.data(), frames.views.size()), estimate,
@@ -114,14 +125,10 @@ TEST_CASE("candidates: the drawer's visible faces, not the wall nor the floor al
 }
 
 TEST_CASE("candidates: a frame votes only where it saw the moved point") {
-  const std::vector<SurfacePoint> scene = drawer_scene();
-  const Joint joint = Joint::prismatic(Vec3(0, 0, -1));
-  const std::vector<double> states = {0.0, 0.05, 0.1, 0.15, 0.2};
-  Frames frames = make_frames(scene, joint, states);
-  JointEstimate estimate;
-  estimate.joint = joint;
-  estimate.frame_count = 5;
-  for (size_t k = 0; k < 5; ++k) estimate.states_m_or_rad[k] = states[k];
+  const DrawerPull pull;
+  const std::vector<SurfacePoint>& scene = pull.scene;
+  const Frames& frames = pull.frames;
+  const JointEstimate& estimate = pull.estimate;
   const Span<const artseg::cloud::FrameCloud* const> clouds(frames.views.data(), frames.views.size());
   std::vector<uint8_t> without(scene.size());
   const size_t reference_count =
@@ -163,14 +170,10 @@ TEST_CASE("candidates: a frame votes only where it saw the moved point") {
 }
 
 TEST_CASE("clusters attached to the hand survive; the floor and small specks do not") {
-  const std::vector<SurfacePoint> scene = drawer_scene();
-  const Joint joint = Joint::prismatic(Vec3(0, 0, -1));
-  const std::vector<double> states = {0.0, 0.05, 0.1, 0.15, 0.2};
-  Frames frames = make_frames(scene, joint, states);
-  JointEstimate estimate;
-  estimate.joint = joint;
-  estimate.frame_count = 5;
-  for (size_t k = 0; k < 5; ++k) estimate.states_m_or_rad[k] = states[k];
+  const DrawerPull pull;
+  const std::vector<SurfacePoint>& scene = pull.scene;
+  const Frames& frames = pull.frames;
+  const JointEstimate& estimate = pull.estimate;
   std::vector<uint8_t> flags(scene.size());
   find_candidates(Span<const artseg::cloud::FrameCloud* const>(frames.views.data(), frames.views.size()),
                   estimate, CandidateSettings{}, 0.01, Span<uint8_t>(flags.data(), flags.size()));
