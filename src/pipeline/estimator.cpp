@@ -13,6 +13,7 @@
 #include "cloud/queries.hpp"
 #include "segment/candidates.hpp"
 #include "segment/clustering.hpp"
+#include "segment/vacated_growth.hpp"
 
 namespace artseg::pipeline {
 namespace {
@@ -266,21 +267,31 @@ artseg_status Estimator::push_frame(const uint16_t* depth, size_t stride_px, con
   return ARTSEG_OK;
 }
 
-size_t Estimator::segment_pass(const segment::CandidateSettings& candidates, const align::JointEstimate& joint,
-                               Span<const cloud::FrameCloud* const> clouds) {
-  const size_t n = background_cloud_.count;
-  const double min_state = joint.joint.type == geometry::JointType::kPrismatic ? settings_.segment_min_state_m
-                                                                              : settings_.segment_min_state_rad;
-  // What each used frame saw (for the visibility test of the candidates), and
-  // its hand moved back to the reference (the part is attached to the hand).
-  // At most 15 frames x 22 points: on the stack.
-  std::array<segment::FrameImage, align::kMaxAlignFrames> images{};
-  std::array<Eigen::Vector3f, align::kMaxAlignFrames*(track::kHandKeypoints + 1)> hands_ref_m{};
-  size_t hand_count = 0;
+void Estimator::frame_images(const align::JointEstimate& joint, Span<segment::FrameImage> images) const {
   for (int f = 1; f < joint.frame_count; ++f) {
     const Slot& slot = slots_[static_cast<size_t>(solution_.align_slot[static_cast<size_t>(f)])];
     images[static_cast<size_t>(f)].depth = view_of(slot.depth.data(), static_cast<size_t>(camera_.width));
     if (slot.has_person_mask) images[static_cast<size_t>(f)].person_bits = slot.person_bits;
+  }
+}
+
+double Estimator::segment_min_state(const align::JointEstimate& joint) const {
+  return joint.joint.type == geometry::JointType::kPrismatic ? settings_.segment_min_state_m
+                                                             : settings_.segment_min_state_rad;
+}
+
+size_t Estimator::segment_pass(const segment::CandidateSettings& candidates, const align::JointEstimate& joint,
+                               Span<const cloud::FrameCloud* const> clouds) {
+  const size_t n = background_cloud_.count;
+  // What each used frame saw (for the visibility test of the candidates), and
+  // its hand moved back to the reference (the part is attached to the hand).
+  // At most 15 frames x 22 points: on the stack.
+  std::array<segment::FrameImage, align::kMaxAlignFrames> images{};
+  frame_images(joint, Span<segment::FrameImage>(images.data(), images.size()));
+  std::array<Eigen::Vector3f, align::kMaxAlignFrames*(track::kHandKeypoints + 1)> hands_ref_m{};
+  size_t hand_count = 0;
+  for (int f = 1; f < joint.frame_count; ++f) {
+    const Slot& slot = slots_[static_cast<size_t>(solution_.align_slot[static_cast<size_t>(f)])];
     if (slot.hand.detected) {
       // Its centroid and its keypoints: the centroid sits in front of the
       // handle (the wrist is nearer the camera), the fingertips touch it.
@@ -293,7 +304,7 @@ size_t Estimator::segment_pass(const segment::CandidateSettings& candidates, con
   }
   const segment::Visibility visibility{&camera_, Span<const segment::FrameImage>(
                                                      images.data(), static_cast<size_t>(joint.frame_count))};
-  segment::find_candidates(clouds, joint, candidates, min_state, part_flags_.first(n), visibility);
+  segment::find_candidates(clouds, joint, candidates, segment_min_state(joint), part_flags_.first(n), visibility);
   return segment::select_attached_clusters(
       background_cloud_, Span<const Eigen::Vector3f>(hands_ref_m.data(), hand_count), settings_.clusters,
       segment::ClusterScratch{cluster_of_, cluster_queue_}, part_flags_.first(n));
@@ -464,6 +475,19 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     result.timing.segmentation_ms += elapsed_ms(clock_, stage_start);
   }
   if (segmented == 0) return ARTSEG_ERR_NO_SEGMENTATION;
+  {
+    // The part's surface that turned away from the camera: grown over what it left.
+    stage_start = clock_.now();
+    std::array<segment::FrameImage, align::kMaxAlignFrames> images{};
+    frame_images(joint, Span<segment::FrameImage>(images.data(), images.size()));
+    const segment::Visibility visibility{&camera_, Span<const segment::FrameImage>(
+                                                       images.data(), static_cast<size_t>(frame_count))};
+    segmented += segment::grow_over_vacated(background_cloud_, joint, visibility, settings_.cloud.labels,
+                                            settings_.clusters, settings_.grow, segment_min_state(joint),
+                                            segment::ClusterScratch{cluster_of_, cluster_queue_},
+                                            part_flags_.first(background_cloud_.count));
+    result.timing.segmentation_ms += elapsed_ms(clock_, stage_start);
+  }
 
   // Stage 7: the result.
   const geometry::Joint& j = joint.joint;

@@ -92,6 +92,9 @@ class Estimator {
   artseg_status run_pipeline(artseg_result_t& result);
   size_t segment_pass(const segment::CandidateSettings& candidates, const align::JointEstimate& joint,
                       Span<const cloud::FrameCloud* const> clouds);
+  // What each used frame saw (images[0], the reference, is left empty).
+  void frame_images(const align::JointEstimate& joint, Span<segment::FrameImage> images) const;
+  double segment_min_state(const align::JointEstimate& joint) const;
   void fill_states(const align::JointEstimate& joint);
 
   EstimatorSettings settings_;

@@ -7,6 +7,7 @@
 #include "refine/refine.hpp"
 #include "segment/candidates.hpp"
 #include "segment/clustering.hpp"
+#include "segment/vacated_growth.hpp"
 #include "track/hand_track.hpp"
 
 namespace artseg::pipeline {
@@ -19,6 +20,7 @@ struct EstimatorSettings {
   segment::CandidateSettings candidates_first;  // tau of the first pass
   segment::CandidateSettings candidates;        // tau of the later passes
   segment::ClusterSettings clusters;
+  segment::GrowSettings grow;  // after the last pass, for the masks
   refine::RefineSettings refine;
   int refine_rounds = 2;
   int max_frames = 15;
