@@ -197,7 +197,12 @@ typedef struct artseg_config_t {
   /* Segmentation: tau of the first and the later passes, m (paper: 0.05, 0.03);
    * grazing limit (ray . normal above it: skipped; -0.25); normal agreement
    * (dot at most this: 1 m^2 penalty; 0.92); clustering tolerance m (0.015),
-   * minimum cluster size (30 points), attachment distance to the hand m (0.10). */
+   * minimum cluster size (30 points), attachment distance to the hand m (0.15;
+   * the authors use 0.10 to the true hand, but a detector's keypoints lifted
+   * with depth sit up to ~10 cm off it: the wrist nearer the camera, hidden
+   * fingertips on the surface behind; on the catalog 0.10 loses one door whose
+   * segmented part comes within 11 cm of the hand points, and 0.15 changes
+   * nothing else). */
   double segment_tau_first_m;
   double segment_tau_m;
   double segment_grazing_dot;
@@ -224,7 +229,12 @@ typedef struct artseg_config_t {
   /* Up to this type confidence of the hand-track fit, the depth alignment
    * checks the type by fitting both (revolute wins only with a radius within
    * the revolute limits and a mean cost below type_revolute_cost_ratio times
-   * the prismatic one). Default 1.0: always. Range [0.5, 1]. */
+   * the prismatic one). Default 0.999: a near-certain hand track keeps its
+   * type. On 1,800 held-out simulated tracks no wrong type reached a
+   * confidence of 0.99, while the mean alignment cost can tie: it counts only
+   * the pairs within the gate, so a hypothesis that explains the static scene
+   * near the hand and leaves the part unmatched can cost as little as the true
+   * one (an oven door, typed prismatic with the check always on). Range [0.5, 1]. */
   double type_depth_check_max_confidence;
   double type_revolute_cost_ratio;
   /* A hand farther than this from the median of the last accepted hands is

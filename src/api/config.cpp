@@ -109,7 +109,7 @@ extern "C" void artseg_config_default(artseg_config_t* config) {
   config->segment_normal_dot = 0.92;   // authors (~23 degrees)
   config->cluster_tolerance_m = 0.015;  // authors
   config->cluster_min_points = 30;
-  config->cluster_attach_m = 0.10;  // authors
+  config->cluster_attach_m = 0.15;  // authors: 0.10 (see artseg.h)
   config->refine_rounds = 2;  // paper SII-A
   config->refine_lambda = 0.0;  // paper: 0.01 (Eq. 10); off, see artseg.h
   config->refine_gate_start_m = 0.04;  // authors
@@ -117,7 +117,7 @@ extern "C" void artseg_config_default(artseg_config_t* config) {
   config->refine_iterations = 10;
   config->refine_max_points = 1500;
   config->hand_loss_scale_m = 0.05;
-  config->type_depth_check_max_confidence = 1.0;
+  config->type_depth_check_max_confidence = 0.999;  // see artseg.h
   config->type_revolute_cost_ratio = 0.9;
   config->hand_jump_gate_m = 0.3;
   config->min_frames = 3;
