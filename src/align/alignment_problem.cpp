@@ -1,5 +1,7 @@
 #include "align/alignment_problem.hpp"
 
+#include <array>
+#include <cstddef>
 #include <cstring>
 
 namespace artseg::align {
@@ -12,67 +14,111 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 }  // namespace
 
 void AlignmentProblem::evaluate(const Params& params, solve::Linearization& lin) const {
-  const int jd = joint_dim();
-  // The pairs come grouped by frame pair, so consecutive pairs share the state
-  // difference: what depends on it alone is computed once per group.
-  bool have_terms = false;
-  double terms_delta = 0.0;
+  if (!lin.with_jacobian()) {
+    evaluate_cost(params, lin);
+    return;
+  }
+  // The pairs come grouped by frame pair: a group shares its state
+  // difference, its parameter columns and its loss.
+  size_t begin = 0;
+  while (begin < pairs_.size()) {
+    size_t end = begin + 1;
+    while (end < pairs_.size() && pairs_[end].frame_a == pairs_[begin].frame_a &&
+           pairs_[end].frame_b == pairs_[begin].frame_b && pairs_[end].loss_group == pairs_[begin].loss_group) {
+      ++end;
+    }
+    add_group(params, begin, end, lin);
+    begin = end;
+  }
+}
+
+void AlignmentProblem::evaluate_cost(const Params& params, solve::Linearization& lin) const {
+  bool have_motion = false;
+  double motion_delta = 0.0;
   geometry::RigidMotion motion;
-  geometry::JointStateTerms terms;
   for (const Correspondence& c : pairs_) {
     const double delta = params.states_m_or_rad[c.frame_b] - params.states_m_or_rad[c.frame_a];
-    if (!have_terms || !same_bits(delta, terms_delta)) {
-      if (lin.with_jacobian()) {
-        terms = geometry::joint_state_terms(params.joint, delta);
-      } else {
-        motion = geometry::joint_motion(params.joint, delta);
-      }
-      terms_delta = delta;
-      have_terms = true;
+    if (!have_motion || !same_bits(delta, motion_delta)) {
+      motion = geometry::joint_motion(params.joint, delta);
+      motion_delta = delta;
+      have_motion = true;
     }
-    const Vec3 p = c.p_a_m.cast<double>();
-    const Vec3 q = c.q_b_m.cast<double>();
+    const Vec3 r = motion.apply(c.p_a_m.cast<double>()) - c.q_b_m.cast<double>();
     const solve::RobustLoss& loss = losses_[c.loss_group];
     const double weight = static_cast<double>(c.weight);
-    const bool to_plane = c.normal_b.squaredNorm() > 0.5f;
-    const Vec3 n = c.normal_b.cast<double>();
-    if (!lin.with_jacobian()) {
-      const Vec3 r = motion.apply(p) - q;
-      if (to_plane) {
-        lin.add_cost(Eigen::Matrix<double, 1, 1>(n.dot(r)), loss, weight);
-      } else {
-        lin.add_cost(Eigen::Matrix<double, 3, 1>(r), loss, weight);
-      }
-      continue;
-    }
-    const geometry::MotionJacobian jac = geometry::motion_jacobian(params.joint, delta, terms, p);
-    const Eigen::Matrix<double, 3, 1> r = jac.moved - q;
-    // Columns: the joint's tangent step, then d r / d m_b = +d_state and
-    // d r / d m_a = -d_state (frames at the reference have no column).
-    Eigen::Matrix<double, 3, 6> j = Eigen::Matrix<double, 3, 6>::Zero();
-    std::array<int, 6> columns{};
-    int used = 0;
-    for (int k = 0; k < jd; ++k) {
-      j.col(used) = jac.d_joint.col(k);
-      columns[static_cast<size_t>(used++)] = k;
-    }
-    const int col_b = state_column(c.frame_b);
-    const int col_a = state_column(c.frame_a);
-    if (col_b >= 0) {
-      j.col(used) = jac.d_state;
-      columns[static_cast<size_t>(used++)] = col_b;
-    }
-    if (col_a >= 0 && col_a != col_b) {
-      j.col(used) = -jac.d_state;
-      columns[static_cast<size_t>(used++)] = col_a;
-    }
-    if (to_plane) {
-      const Eigen::Matrix<double, 1, 6> jn = n.transpose() * j;
-      lin.add_columns(Eigen::Matrix<double, 1, 1>(n.dot(r)), jn, columns, used, loss, weight);
+    if (c.normal_b.squaredNorm() > 0.5f) {
+      lin.add_cost(Eigen::Matrix<double, 1, 1>(c.normal_b.cast<double>().dot(r)), loss, weight);
     } else {
-      lin.add_columns(r, j, columns, used, loss, weight);
+      lin.add_cost(Eigen::Matrix<double, 3, 1>(r), loss, weight);
     }
   }
+}
+
+void AlignmentProblem::add_group(const Params& params, size_t begin, size_t end,
+                                 solve::Linearization& lin) const {
+  using Mat36 = Eigen::Matrix<double, 3, 6>;
+  using Mat66 = Eigen::Matrix<double, 6, 6>;
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  const Correspondence& first = pairs_[begin];
+  const double delta = params.states_m_or_rad[first.frame_b] - params.states_m_or_rad[first.frame_a];
+  const geometry::JointStateTerms terms = geometry::joint_state_terms(params.joint, delta);
+  // Columns: the joint's tangent step, then d r / d m_b = +d_state and
+  // d r / d m_a = -d_state (frames at the reference have no column).
+  std::array<int, 6> columns{};
+  int used = 0;
+  const int jd = joint_dim();
+  for (int k = 0; k < jd; ++k) columns[static_cast<size_t>(used++)] = k;
+  const int col_b = state_column(first.frame_b);
+  const int col_a = state_column(first.frame_a);
+  const int slot_b = col_b >= 0 ? used : -1;
+  if (col_b >= 0) columns[static_cast<size_t>(used++)] = col_b;
+  const int slot_a = (col_a >= 0 && col_a != col_b) ? used : -1;
+  if (slot_a >= 0) columns[static_cast<size_t>(used++)] = col_a;
+  const auto jacobian_at = [&](const Vec3& p, Vec3& moved) {
+    const geometry::MotionJacobian jac = geometry::motion_jacobian(params.joint, delta, terms, p);
+    Mat36 j = Mat36::Zero();
+    j.leftCols(jd) = jac.d_joint.leftCols(jd);
+    if (slot_b >= 0) j.col(slot_b) = jac.d_state;
+    if (slot_a >= 0) j.col(slot_a) = -jac.d_state;
+    moved = jac.moved;
+    return j;
+  };
+  // A rigid motion y = R(x) p + t(x) has an affine Jacobian in p, so with
+  // d = p - p0: y = y0 + R d and J(p) = A0 + d_x A1 + d_y A2 + d_z A3. The
+  // four are evaluated once per group instead of once per pair.
+  const Vec3 p0 = first.p_a_m.cast<double>();
+  Vec3 moved0;
+  std::array<Mat36, 4> a;
+  a[0] = jacobian_at(p0, moved0);
+  Eigen::Matrix3d rotation;
+  for (int i = 0; i < 3; ++i) {
+    Vec3 moved_i;
+    a[static_cast<size_t>(i + 1)] = jacobian_at(p0 + Vec3::Unit(i), moved_i) - a[0];
+    rotation.col(i) = moved_i - moved0;
+  }
+  const solve::RobustLoss& loss = losses_[first.loss_group];
+  Mat66 hessian = Mat66::Zero();
+  Vec6 gradient = Vec6::Zero();
+  for (size_t k = begin; k < end; ++k) {
+    const Correspondence& c = pairs_[k];
+    const Vec3 d = c.p_a_m.cast<double>() - p0;
+    const Mat36 j = a[0] + d.x() * a[1] + d.y() * a[2] + d.z() * a[3];
+    const Vec3 r = moved0 + rotation * d - c.q_b_m.cast<double>();
+    const double weight = static_cast<double>(c.weight);
+    if (c.normal_b.squaredNorm() > 0.5f) {
+      const Vec3 n = c.normal_b.cast<double>();
+      const double s = n.dot(r);
+      const Vec6 jn = j.transpose() * n;
+      const double w = lin.add_robust_cost(s * s, loss, weight);
+      hessian.noalias() += (w * jn) * jn.transpose();
+      gradient.noalias() += (w * s) * jn;
+    } else {
+      const double w = lin.add_robust_cost(r.squaredNorm(), loss, weight);
+      hessian.noalias() += w * (j.transpose() * j);
+      gradient.noalias() += w * (j.transpose() * r);
+    }
+  }
+  lin.add_block(hessian, gradient, columns, used);
 }
 
 AlignmentProblem::Params AlignmentProblem::plus(const Params& params,

@@ -30,6 +30,10 @@ class AlignmentProblem {
   Params plus(const Params& params, const solve::ParamVector& delta) const;
 
  private:
+  void evaluate_cost(const Params& params, solve::Linearization& lin) const;
+  // J^T W J and J^T W r of the pairs [begin, end), which share a frame pair and a loss.
+  void add_group(const Params& params, size_t begin, size_t end, solve::Linearization& lin) const;
+
   Span<const Correspondence> pairs_;
   solve::RobustLoss losses_[2];
   int frame_count_ = 1;

@@ -93,6 +93,30 @@ class Linearization {
     gradient_.head<C>() += w * (jacobian.transpose() * residual);
   }
 
+  // For callers that sum J^T W J of many residual blocks themselves (then add
+  // the sum with add_block): adds one block's cost 0.5 * weight * rho(s) for
+  // s = |r|^2 and returns its weight in the normal equations, weight * rho'(s).
+  double add_robust_cost(double squared_norm, const RobustLoss& loss, double weight = 1.0) {
+    const LossValue value = loss.evaluate(squared_norm);
+    cost_ += 0.5 * weight * value.rho;
+    ++residual_count_;
+    return weight * value.weight;
+  }
+
+  // H[c, c] += hessian and g[c] += gradient over the first `used` of the
+  // columns c (summed blocks, weights included; see add_robust_cost).
+  template <int MaxC>
+  void add_block(const Eigen::Matrix<double, MaxC, MaxC>& hessian,
+                 const Eigen::Matrix<double, MaxC, 1>& gradient,
+                 const std::array<int, static_cast<std::size_t>(MaxC)>& columns, int used) {
+    if (!with_jacobian_) return;
+    for (int a = 0; a < used; ++a) {
+      const int ca = columns[static_cast<size_t>(a)];
+      gradient_(ca) += gradient(a);
+      for (int b = 0; b < used; ++b) hessian_(ca, columns[static_cast<size_t>(b)]) += hessian(a, b);
+    }
+  }
+
   // A residual that only adds to the cost (when with_jacobian() is false).
   template <int R>
   void add_cost(const Eigen::Matrix<double, R, 1>& residual, const RobustLoss& loss,
