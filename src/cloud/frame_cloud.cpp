@@ -10,10 +10,12 @@ namespace artseg::cloud {
 namespace {
 
 // Adds the pixels of one label to the table at one voxel edge; false when the
-// cells would outnumber `limit` (then the table holds a partial pass).
+// cells would outnumber `limit` (then the table holds a partial pass). Without
+// normals only the cells and their point sums are made (a trial of an edge:
+// the cells and where a partial pass stops do not depend on the normals).
 bool voxelise(const DepthView& depth, Span<const PixelLabel> labels, const RayTable& rays,
               const Vec3f* roi_centre_m, PixelLabel only, float voxel_m, const CloudSettings& settings,
-              size_t limit, VoxelScratch& scratch, size_t& cell_count) {
+              size_t limit, bool with_normals, VoxelScratch& scratch, size_t& cell_count) {
   const size_t mask = scratch.cells.size() - 1;
   const float inverse_voxel = 1.0f / voxel_m;
   const float roi2 = settings.roi_radius_m * settings.roi_radius_m;
@@ -41,7 +43,7 @@ bool voxelise(const DepthView& depth, Span<const PixelLabel> labels, const RayTa
       cell.sum[1] += p.y();
       cell.sum[2] += p.z();
       Vec3f n = Vec3f::Zero();
-      if (normal_at(depth, rays, settings.labels, u, v, z, settings.normals, n)) {
+      if (with_normals && normal_at(depth, rays, settings.labels, u, v, z, settings.normals, n)) {
         cell.normal_sum[0] += n.x();
         cell.normal_sum[1] += n.y();
         cell.normal_sum[2] += n.z();
@@ -78,31 +80,50 @@ void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
                        const CloudSettings& settings, VoxelScratch& scratch, FrameCloud& out) {
   const size_t capacity = std::min(out.capacity(), scratch.insertion_order.size());
   // The dynamic points first, at the fine edge: they carry the motion. They may
-  // take at most half the capacity before their edge grows too.
+  // take at most half the capacity before their edge grows too. The first
+  // attempt makes the normals; coarser edges are tried without them, and the
+  // table is then made once more, with normals, at the edges found. The result
+  // is that of making every attempt with normals.
   float dynamic_voxel_m = settings.voxel_m;
   float static_voxel_m = settings.voxel_m;
   size_t cell_count = 0;
-  bool fits = false;
-  for (int step = 0; step <= settings.max_coarsening && !fits; ++step) {
+  clear(scratch);
+  bool fits = voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kDynamic, dynamic_voxel_m, settings,
+                       capacity / 2, true, scratch, cell_count);
+  bool table_final = fits;  // the table holds the dynamic pass, with normals, at the final edge
+  for (int step = 1; step <= settings.max_coarsening && !fits; ++step) {
+    dynamic_voxel_m *= settings.coarsening_factor;
     clear(scratch);
     cell_count = 0;
     fits = voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kDynamic, dynamic_voxel_m, settings,
-                    capacity / 2, scratch, cell_count);
-    if (!fits && step < settings.max_coarsening) dynamic_voxel_m *= settings.coarsening_factor;
+                    capacity / 2, false, scratch, cell_count);
   }
-  // The static points into what is left, coarsened as needed.
+  const size_t dynamic_cells = cell_count;
+  // The static points into what is left, coarsened as needed. A trial counts
+  // the static cells on their own, after the dynamic ones (the two never share
+  // a key).
   bool static_fits = false;
-  for (int step = 0; step <= settings.max_coarsening && !static_fits; ++step) {
-    if (step > 0) {
-      // Start over with the dynamic cells only (the same pass, deterministic).
-      clear(scratch);
-      cell_count = 0;
-      voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kDynamic, dynamic_voxel_m, settings, capacity / 2,
-               scratch, cell_count);
-    }
+  int step = 0;
+  if (table_final) {
     static_fits = voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kStatic, static_voxel_m, settings,
-                           capacity, scratch, cell_count);
-    if (!static_fits && step < settings.max_coarsening) static_voxel_m *= settings.coarsening_factor;
+                           capacity, true, scratch, cell_count);
+    table_final = static_fits;
+    step = 1;
+  }
+  for (; step <= settings.max_coarsening && !static_fits; ++step) {
+    if (step > 0) static_voxel_m *= settings.coarsening_factor;
+    clear(scratch);
+    size_t static_cells = dynamic_cells;
+    static_fits = voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kStatic, static_voxel_m, settings,
+                           capacity, false, scratch, static_cells);
+  }
+  if (!table_final) {
+    clear(scratch);
+    cell_count = 0;
+    voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kDynamic, dynamic_voxel_m, settings, capacity / 2,
+             true, scratch, cell_count);
+    voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kStatic, static_voxel_m, settings, capacity, true,
+             scratch, cell_count);
   }
   fits = fits && static_fits;
   const float voxel_m = static_voxel_m;

@@ -29,17 +29,21 @@ void KdTree::build(const Vec3f* positions, size_t count, Span<uint32_t> order, S
 
 void KdTree::build_recursive(size_t node, size_t lo, size_t hi) {
   KdNode& n = nodes_[node];
-  if (hi - lo <= kLeafSize) {
-    n.axis = kLeafAxis;
-    return;
-  }
-  // Split along the axis of largest extent at the median.
   Vec3f low = positions_[order_[lo]];
   Vec3f high = low;
   for (size_t k = lo + 1; k < hi; ++k) {
     low = low.cwiseMin(positions_[order_[k]]);
     high = high.cwiseMax(positions_[order_[k]]);
   }
+  for (int a = 0; a < 3; ++a) {
+    n.box_low[a] = low[a];
+    n.box_high[a] = high[a];
+  }
+  if (hi - lo <= kLeafSize) {
+    n.axis = kLeafAxis;
+    return;
+  }
+  // Split along the axis of largest extent at the median.
   Eigen::Index axis = 0;
   (high - low).maxCoeff(&axis);
   const size_t mid = lo + (hi - lo) / 2;
@@ -51,7 +55,6 @@ void KdTree::build_recursive(size_t node, size_t lo, size_t hi) {
                      return pa < pb || (pa == pb && a < b);  // total order: deterministic
                    });
   n.axis = static_cast<uint8_t>(axis);
-  n.split = positions_[order_[mid]][axis];
   build_recursive(2 * node + 1, lo, mid);
   build_recursive(2 * node + 2, mid, hi);
 }
@@ -59,19 +62,18 @@ void KdTree::build_recursive(size_t node, size_t lo, size_t hi) {
 Neighbor KdTree::nearest(const Vec3f& query, float max_distance_m) const {
   Neighbor best;
   best.squared_distance_m2 = max_distance_m * max_distance_m;
-  Vec3f cell_offset = Vec3f::Zero();
-  if (count_ > 0) nearest_recursive(0, 0, count_, query, cell_offset, best);
+  if (count_ > 0 && box_distance2(nodes_[0], query) <= best.squared_distance_m2 * kPruneMargin) {
+    nearest_recursive(0, 0, count_, query, best);
+  }
   return best;
 }
 
-// cell_offset: per axis, the query's offset to the cell of `node` (0 inside
-// its range), so cell_offset.squaredNorm() is a lower bound of the squared
-// distance to any of its points (Arya and Mount's incremental distance). The
-// answer, the point of smallest (squared distance, index), is the same as a
-// brute-force search's: a cell is skipped only when its bound exceeds the best
-// squared distance found, with a margin of many float roundings.
-void KdTree::nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, Vec3f& cell_offset,
-                               Neighbor& best) const {
+// The answer, the point of smallest (squared distance, index), is the same as
+// a brute-force search's: a node is skipped only when the distance to its box
+// (a lower bound of the distance to any of its points) exceeds the best
+// squared distance found, with a margin of many float roundings. The nearer
+// child is searched first (the left one on a tie).
+void KdTree::nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, Neighbor& best) const {
   const KdNode& n = nodes_[node];
   if (n.axis == kLeafAxis) {
     for (size_t k = lo; k < hi; ++k) {
@@ -88,23 +90,17 @@ void KdTree::nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& q
     return;
   }
   const size_t mid = lo + (hi - lo) / 2;
-  const float offset = query[n.axis] - n.split;
-  const bool left_first = offset <= 0.0f;
-  if (left_first) {
-    nearest_recursive(2 * node + 1, lo, mid, query, cell_offset, best);
+  const size_t left = 2 * node + 1;
+  const size_t right = 2 * node + 2;
+  const float left_d2 = box_distance2(nodes_[left], query);
+  const float right_d2 = box_distance2(nodes_[right], query);
+  if (left_d2 <= right_d2) {
+    if (left_d2 <= best.squared_distance_m2 * kPruneMargin) nearest_recursive(left, lo, mid, query, best);
+    if (right_d2 <= best.squared_distance_m2 * kPruneMargin) nearest_recursive(right, mid, hi, query, best);
   } else {
-    nearest_recursive(2 * node + 2, mid, hi, query, cell_offset, best);
+    if (right_d2 <= best.squared_distance_m2 * kPruneMargin) nearest_recursive(right, mid, hi, query, best);
+    if (left_d2 <= best.squared_distance_m2 * kPruneMargin) nearest_recursive(left, lo, mid, query, best);
   }
-  const float saved = cell_offset[n.axis];
-  cell_offset[n.axis] = offset;
-  if (cell_offset.squaredNorm() <= best.squared_distance_m2 * kPruneMargin) {
-    if (left_first) {
-      nearest_recursive(2 * node + 2, mid, hi, query, cell_offset, best);
-    } else {
-      nearest_recursive(2 * node + 1, lo, mid, query, cell_offset, best);
-    }
-  }
-  cell_offset[n.axis] = saved;
 }
 
 }  // namespace artseg::cloud

@@ -19,10 +19,26 @@ namespace artseg::cloud {
 
 using Vec3f = Eigen::Vector3f;
 
+// A node's cell is the bounding box of its points: a search skips a node
+// whose box is farther than the best found (tight on the thin surfaces of a
+// depth cloud, where split planes alone bound the distance poorly).
 struct KdNode {
-  float split = 0.0f;
-  uint8_t axis = 0;  // 0, 1, 2; 3 marks a leaf
+  float box_low[3] = {0.0f, 0.0f, 0.0f};
+  float box_high[3] = {0.0f, 0.0f, 0.0f};
+  uint8_t axis = 0;  // the split axis 0, 1, 2; 3 marks a leaf
 };
+
+// The squared distance from query to the node's box (0 inside).
+inline float box_distance2(const KdNode& node, const Eigen::Vector3f& query) {
+  float d2 = 0.0f;
+  for (int a = 0; a < 3; ++a) {
+    const float below = node.box_low[a] - query[a];
+    const float above = query[a] - node.box_high[a];
+    const float d = below > 0.0f ? below : (above > 0.0f ? above : 0.0f);
+    d2 += d * d;
+  }
+  return d2;
+}
 
 struct Neighbor {
   int32_t index = -1;  // into the positions the tree was built on; -1 = none
@@ -52,13 +68,14 @@ class KdTree {
   template <typename Visit>
   void radius_search(const Vec3f& query, float radius_m, Visit&& visit) const {
     if (count_ == 0) return;
-    radius_recursive(0, 0, count_, query, radius_m * radius_m, visit);
+    const float radius2 = radius_m * radius_m;
+    if (box_distance2(nodes_[0], query) > radius2 * kPruneMargin) return;
+    radius_recursive(0, 0, count_, query, radius2, visit);
   }
 
  private:
   void build_recursive(size_t node, size_t lo, size_t hi);
-  void nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, Vec3f& cell_offset,
-                         Neighbor& best) const;
+  void nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, Neighbor& best) const;
   template <typename Visit>
   void radius_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, float radius2,
                         Visit& visit) const {
@@ -72,11 +89,10 @@ class KdTree {
       return;
     }
     const size_t mid = lo + (hi - lo) / 2;
-    const float offset = query[n.axis] - n.split;
-    if (offset <= 0.0f || offset * offset <= radius2) {
+    if (box_distance2(nodes_[2 * node + 1], query) <= radius2 * kPruneMargin) {
       radius_recursive(2 * node + 1, lo, mid, query, radius2, visit);
     }
-    if (offset >= 0.0f || offset * offset <= radius2) {
+    if (box_distance2(nodes_[2 * node + 2], query) <= radius2 * kPruneMargin) {
       radius_recursive(2 * node + 2, mid, hi, query, radius2, visit);
     }
   }
