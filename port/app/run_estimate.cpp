@@ -5,6 +5,7 @@
 #include "app/posix_clock.hpp"
 #include "io/io_error.hpp"
 #include "io/openpose_keypoints.hpp"
+#include "io/pinhole_camera.hpp"
 #include "io/recording_reader.hpp"
 
 namespace artseg::app {
@@ -14,21 +15,6 @@ struct EstimatorDeleter {
   void operator()(artseg_estimator* e) const { artseg_destroy(e); }
 };
 using EstimatorPtr = std::unique_ptr<artseg_estimator, EstimatorDeleter>;
-
-artseg_camera_t to_camera(const io::RecordingManifest& m) {
-  artseg_camera_t c{};
-  c.width = static_cast<uint32_t>(m.camera.width);
-  c.height = static_cast<uint32_t>(m.camera.height);
-  c.fx = m.camera.fx;
-  c.fy = m.camera.fy;
-  c.cx = m.camera.cx;
-  c.cy = m.camera.cy;
-  if (m.camera.distortion) {
-    for (size_t k = 0; k < 5; ++k) c.distortion[k] = (*m.camera.distortion)[k];
-  }
-  c.depth_unit_m = m.depth_unit_m;
-  return c;
-}
 
 // The largest max_frame_records artseg_config_validate accepts.
 constexpr size_t kMaxFrameRecords = 10000000;
@@ -64,7 +50,7 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
   EstimateRun run;
   const double start_s = monotonic_seconds(nullptr);
   const io::RecordingManifest manifest = io::read_manifest(dir);
-  const artseg_camera_t camera = to_camera(manifest);
+  const artseg_camera_t camera = io::c_camera(manifest.camera, manifest.depth_unit_m);
   // The frame count is known up front: a record for every frame, so that
   // every frame gets its own state (a longer stream than max_frame_records
   // would have its records thinned, and thinned-out frames no state).

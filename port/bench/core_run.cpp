@@ -6,6 +6,7 @@
 
 #include "bench/cpu_clock.hpp"
 #include "bench/heap_counter.hpp"
+#include "io/pinhole_camera.hpp"
 
 namespace artseg::bench {
 namespace {
@@ -14,24 +15,9 @@ double now_ms() { return cpu_ms(); }
 
 }  // namespace
 
-artseg_camera_t camera_of(const io::Recording& recording) {
-  artseg_camera_t c{};
-  c.width = static_cast<uint32_t>(recording.camera.width);
-  c.height = static_cast<uint32_t>(recording.camera.height);
-  c.fx = recording.camera.fx;
-  c.fy = recording.camera.fy;
-  c.cx = recording.camera.cx;
-  c.cy = recording.camera.cy;
-  if (recording.camera.distortion) {
-    for (size_t k = 0; k < 5; ++k) c.distortion[k] = (*recording.camera.distortion)[k];
-  }
-  c.depth_unit_m = recording.depth_unit_m;
-  return c;
-}
-
 CoreRun run_core(const LoadedWorkload& workload, const CoreRunOptions& options) {
   CoreRun run;
-  const artseg_camera_t camera = camera_of(workload.recording);
+  const artseg_camera_t camera = io::c_camera(workload.recording.camera, workload.recording.depth_unit_m);
   const auto width = static_cast<size_t>(camera.width);
   run.memory_required = artseg_memory_required(&options.config, &camera);
   std::vector<unsigned char> buffer(run.memory_required);

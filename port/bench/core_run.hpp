@@ -34,8 +34,6 @@ struct CoreRun {
   size_t memory_required = 0;
 };
 
-artseg_camera_t camera_of(const io::Recording& recording);
-
 CoreRun run_core(const LoadedWorkload& workload, const CoreRunOptions& options);
 
 }  // namespace artseg::bench

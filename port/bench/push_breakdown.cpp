@@ -4,8 +4,10 @@
 
 #include "bench/cpu_clock.hpp"
 #include "bench/core_run.hpp"
+#include "api/camera_conversion.hpp"
 #include "bench/stats.hpp"
 #include "cloud/frame_cloud.hpp"
+#include "io/pinhole_camera.hpp"
 #include "cloud/labels.hpp"
 #include "cloud/normals.hpp"
 #include "cloud/queries.hpp"
@@ -18,18 +20,6 @@ namespace artseg::bench {
 namespace {
 
 double now_ms() { return cpu_ms(); }
-
-geometry::PinholeCamera pinhole(const artseg_camera_t& c) {
-  geometry::PinholeCamera p;
-  p.width = static_cast<int>(c.width);
-  p.height = static_cast<int>(c.height);
-  p.fx = c.fx;
-  p.fy = c.fy;
-  p.cx = c.cx;
-  p.cy = c.cy;
-  for (size_t k = 0; k < 5; ++k) p.distortion[k] = c.distortion[k];
-  return p;
-}
 
 // The buffers push_frame uses, from one arena.
 struct Buffers {
@@ -61,8 +51,8 @@ volatile float g_sink = 0.0f;  // keeps the standalone loops from being optimise
 
 PushBreakdown push_breakdown(const LoadedWorkload& workload, const artseg_config_t& config) {
   const pipeline::EstimatorSettings settings = pipeline::make_settings(config);
-  const artseg_camera_t c_camera = camera_of(workload.recording);
-  const geometry::PinholeCamera camera = pinhole(c_camera);
+  const artseg_camera_t c_camera = io::c_camera(workload.recording.camera, workload.recording.depth_unit_m);
+  const geometry::PinholeCamera camera = api::to_camera(c_camera);
   const size_t pixels = static_cast<size_t>(camera.width) * static_cast<size_t>(camera.height);
   const auto width = static_cast<size_t>(camera.width);
   Buffers b;

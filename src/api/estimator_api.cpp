@@ -6,6 +6,7 @@
 #include <new>
 
 #include "artseg/artseg.h"
+#include "api/camera_conversion.hpp"
 #include "pipeline/estimator.hpp"
 
 struct artseg_estimator {
@@ -22,22 +23,10 @@ constexpr uint32_t kMaxImageSide = 16384;
 
 size_t align_up(size_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
 
-artseg::geometry::PinholeCamera to_camera(const artseg_camera_t& c) {
-  artseg::geometry::PinholeCamera p;
-  p.width = static_cast<int>(c.width);
-  p.height = static_cast<int>(c.height);
-  p.fx = c.fx;
-  p.fy = c.fy;
-  p.cx = c.cx;
-  p.cy = c.cy;
-  for (int k = 0; k < 5; ++k) p.distortion[static_cast<size_t>(k)] = c.distortion[k];
-  return p;
-}
-
 bool camera_valid(const artseg_camera_t& c) {
   if (c.width == 0 || c.height == 0 || c.width > kMaxImageSide || c.height > kMaxImageSide) return false;
   if (!(std::isfinite(c.depth_unit_m) && c.depth_unit_m > 0.0 && c.depth_unit_m < 1.0)) return false;
-  return to_camera(c).is_valid();
+  return artseg::api::to_camera(c).is_valid();
 }
 
 // Validates config (NULL = defaults) and camera; fills the settings.
@@ -59,7 +48,7 @@ artseg_status prepare(const artseg_config_t* config, const artseg_camera_t* came
 // start; 0 when that does not fit size_t (a 32-bit size_t and a huge camera).
 size_t total_bytes(const artseg::pipeline::EstimatorSettings& settings, const artseg_camera_t& camera) {
   const size_t fixed = kAlign + align_up(sizeof(artseg_estimator)) + align_up(sizeof(Estimator));
-  const size_t arena = Estimator::arena_bytes(settings, to_camera(camera));
+  const size_t arena = Estimator::arena_bytes(settings, artseg::api::to_camera(camera));
   if (arena == 0 || arena > SIZE_MAX - fixed - kAlign) return 0;
   return fixed + align_up(arena);
 }
@@ -114,7 +103,7 @@ extern "C" artseg_status artseg_create(const artseg_config_t* config, const arts
     unsigned char* arena_memory = impl_memory + align_up(sizeof(Estimator));
     const size_t arena_capacity = buffer_bytes - static_cast<size_t>(arena_memory - base);
     handle->owned_allocation = owned;
-    handle->impl = new (impl_memory) Estimator(settings, to_camera(*camera), camera->depth_unit_m,
+    handle->impl = new (impl_memory) Estimator(settings, artseg::api::to_camera(*camera), camera->depth_unit_m,
                                                artseg::Arena(arena_memory, arena_capacity));
     *estimator_out = handle;
     return ARTSEG_OK;
