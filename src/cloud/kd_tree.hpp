@@ -48,7 +48,7 @@ struct Neighbor {
 
 class KdTree {
  public:
-  static constexpr size_t kLeafSize = 8;
+  static constexpr size_t kLeafSize = 16;
 
   // Nodes needed for point_count points (an upper bound, exact for the build).
   static size_t node_capacity(size_t point_count);
