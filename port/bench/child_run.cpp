@@ -13,6 +13,16 @@
 #include "app/posix_clock.hpp"
 
 namespace artseg::bench {
+namespace {
+
+// The target of a /proc/<pid>/exe link, or "" when it cannot be read.
+std::string exe_of(const std::string& link) {
+  std::vector<char> target(4096);
+  const ssize_t n = readlink(link.c_str(), target.data(), target.size());
+  return n > 0 ? std::string(target.data(), static_cast<size_t>(n)) : std::string();
+}
+
+}  // namespace
 
 ChildRun run_cli_estimate(const std::string& artseg_exe, const std::string& recording_dir,
                           const std::string& out_dir) {
@@ -33,8 +43,13 @@ ChildRun run_cli_estimate(const std::string& artseg_exe, const std::string& reco
   }
   // ru_maxrss would include the benchmark's own pages, which the forked child
   // holds until exec: the child's peak is sampled from /proc/<pid>/status
-  // VmHWM (monotonic) every few milliseconds until it exits.
+  // VmHWM (monotonic) every few milliseconds until it exits, and only once
+  // its executable is no longer the benchmark's (checked before the status is
+  // read: a sample taken between fork and exec would count the benchmark's
+  // pages too).
   const std::string status_path = "/proc/" + std::to_string(pid) + "/status";
+  const std::string exe_link = "/proc/" + std::to_string(pid) + "/exe";
+  const std::string bench_exe = exe_of("/proc/self/exe");
   int wstatus = 0;
   struct rusage usage {};
   double peak_kib = 0.0;
@@ -42,6 +57,11 @@ ChildRun run_cli_estimate(const std::string& artseg_exe, const std::string& reco
     const pid_t done = wait4(pid, &wstatus, WNOHANG, &usage);
     if (done == pid) break;
     if (done < 0) return run;
+    const std::string exe = exe_of(exe_link);
+    if (exe.empty() || exe == bench_exe) {
+      usleep(2000);
+      continue;
+    }
     std::ifstream status(status_path);
     std::string line;
     while (std::getline(status, line)) {
