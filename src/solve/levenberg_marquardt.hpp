@@ -108,9 +108,9 @@ LmResult solve_levenberg_marquardt(const Problem& problem, typename Problem::Par
         const double relative_decrease = (cost - new_cost) / std::max(cost, 1e-300);
         params = candidate;
         cost = new_cost;
-        lin = Linearization(dim, true);
+        // The cost at the new parameters is the trial's: only the normal equations.
+        lin = Linearization(dim, true, false);
         problem.evaluate(params, lin);
-        cost = lin.cost();
         ++result.accepted_steps;
         damping *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
         growth = 2.0;

@@ -21,9 +21,11 @@ using ParamMatrix =
 
 class Linearization {
  public:
-  // dim <= kMaxParams. Without the Jacobian only the cost is summed.
-  Linearization(int dim, bool with_jacobian)
-      : dim_(dim), with_jacobian_(with_jacobian) {
+  // dim <= kMaxParams. Without the Jacobian only the cost is summed; without
+  // the cost (when the caller has it from a cost-only evaluation at the same
+  // parameters) only the normal equations, and cost() stays 0.
+  Linearization(int dim, bool with_jacobian, bool with_cost = true)
+      : dim_(dim), with_jacobian_(with_jacobian), with_cost_(with_cost || !with_jacobian) {
     if (with_jacobian_) {
       hessian_.setZero(dim, dim);
       gradient_.setZero(dim);
@@ -40,11 +42,8 @@ class Linearization {
   void add(const Eigen::Matrix<double, R, 1>& residual,
            const Eigen::Matrix<double, R, C>& jacobian, const std::array<int, static_cast<std::size_t>(C)>& columns,
            const RobustLoss& loss, double weight = 1.0) {
-    const LossValue value = loss.evaluate(residual.squaredNorm());
-    cost_ += 0.5 * weight * value.rho;
-    ++residual_count_;
+    const double w = add_robust_cost(residual.squaredNorm(), loss, weight);
     if (!with_jacobian_) return;
-    const double w = weight * value.weight;
     const Eigen::Matrix<double, C, C> jtj = w * (jacobian.transpose() * jacobian);
     const Eigen::Matrix<double, C, 1> jtr = w * (jacobian.transpose() * residual);
     for (int a = 0; a < C; ++a) {
@@ -62,11 +61,8 @@ class Linearization {
                    const Eigen::Matrix<double, R, MaxC>& jacobian,
                    const std::array<int, static_cast<std::size_t>(MaxC)>& columns, int used,
                    const RobustLoss& loss, double weight = 1.0) {
-    const LossValue value = loss.evaluate(residual.squaredNorm());
-    cost_ += 0.5 * weight * value.rho;
-    ++residual_count_;
+    const double w = add_robust_cost(residual.squaredNorm(), loss, weight);
     if (!with_jacobian_) return;
-    const double w = weight * value.weight;
     for (int a = 0; a < used; ++a) {
       const int ca = columns[static_cast<size_t>(a)];
       gradient_(ca) += w * jacobian.col(a).dot(residual);
@@ -84,11 +80,8 @@ class Linearization {
   void add_dense(const Eigen::Matrix<double, R, 1>& residual,
                  const Eigen::Matrix<double, R, C>& jacobian, const RobustLoss& loss,
                  double weight = 1.0) {
-    const LossValue value = loss.evaluate(residual.squaredNorm());
-    cost_ += 0.5 * weight * value.rho;
-    ++residual_count_;
+    const double w = add_robust_cost(residual.squaredNorm(), loss, weight);
     if (!with_jacobian_) return;
-    const double w = weight * value.weight;
     hessian_.topLeftCorner<C, C>() += w * (jacobian.transpose() * jacobian);
     gradient_.head<C>() += w * (jacobian.transpose() * residual);
   }
@@ -97,9 +90,10 @@ class Linearization {
   // the sum with add_block): adds one block's cost 0.5 * weight * rho(s) for
   // s = |r|^2 and returns its weight in the normal equations, weight * rho'(s).
   double add_robust_cost(double squared_norm, const RobustLoss& loss, double weight = 1.0) {
+    ++residual_count_;
+    if (!with_cost_) return weight * loss.weight(squared_norm);
     const LossValue value = loss.evaluate(squared_norm);
     cost_ += 0.5 * weight * value.rho;
-    ++residual_count_;
     return weight * value.weight;
   }
 
@@ -133,6 +127,7 @@ class Linearization {
  private:
   int dim_ = 0;
   bool with_jacobian_ = false;
+  bool with_cost_ = true;
   double cost_ = 0.0;
   int residual_count_ = 0;
   ParamMatrix hessian_;

@@ -22,6 +22,21 @@ struct RobustLoss {
   static RobustLoss huber(double scale) { return {LossKind::kHuber, scale}; }
   static RobustLoss cauchy(double scale) { return {LossKind::kCauchy, scale}; }
 
+  // rho'(s) alone (the IRLS weight of evaluate(), without the logarithm).
+  double weight(double squared_norm) const {
+    const double s = squared_norm;
+    const double c2 = scale * scale;
+    switch (kind) {
+      case LossKind::kHuber:
+        return s <= c2 ? 1.0 : scale / std::sqrt(s);
+      case LossKind::kCauchy:
+        return 1.0 / (1.0 + s / c2);
+      case LossKind::kTrivial:
+      default:
+        return 1.0;
+    }
+  }
+
   LossValue evaluate(double squared_norm) const {
     const double s = squared_norm;
     const double c2 = scale * scale;
