@@ -105,18 +105,29 @@ void AlignmentProblem::add_group(const Params& params, size_t begin, size_t end,
     const Mat36 j = a[0] + d.x() * a[1] + d.y() * a[2] + d.z() * a[3];
     const Vec3 r = moved0 + rotation * d - c.q_b_m.cast<double>();
     const double weight = static_cast<double>(c.weight);
+    // The upper triangle of the used columns only (mirrored below).
     if (c.normal_b.squaredNorm() > 0.5f) {
       const Vec3 n = c.normal_b.cast<double>();
       const double s = n.dot(r);
       const Vec6 jn = j.transpose() * n;
       const double w = lin.add_robust_cost(s * s, loss, weight);
-      hessian.noalias() += (w * jn) * jn.transpose();
-      gradient.noalias() += (w * s) * jn;
+      for (int u = 0; u < used; ++u) {
+        const double w_jn = w * jn(u);
+        gradient(u) += w_jn * s;
+        for (int v = u; v < used; ++v) hessian(u, v) += w_jn * jn(v);
+      }
     } else {
       const double w = lin.add_robust_cost(r.squaredNorm(), loss, weight);
-      hessian.noalias() += w * (j.transpose() * j);
-      gradient.noalias() += w * (j.transpose() * r);
+      for (int u = 0; u < used; ++u) {
+        gradient(u) += w * j.col(u).dot(r);
+        for (int v = u; v < used; ++v) {
+          hessian(u, v) += w * j.col(u).dot(j.col(v));
+        }
+      }
     }
+  }
+  for (int u = 0; u < used; ++u) {
+    for (int v = 0; v < u; ++v) hessian(u, v) = hessian(v, u);
   }
   lin.add_block(hessian, gradient, columns, used);
 }
