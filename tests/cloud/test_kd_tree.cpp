@@ -127,8 +127,8 @@ TEST_CASE("k-d tree handles duplicates, ties and empty trees deterministically")
   empty.tree.radius_search(Vec3f::Zero(), 100.0f, [&](uint32_t, float) { ++visits; });
   CHECK(visits == 0);
   CHECK(KdTree::node_capacity(0) == 1);
-  CHECK(KdTree::node_capacity(8) == 1);
-  CHECK(KdTree::node_capacity(9) == 3);
+  CHECK(KdTree::node_capacity(KdTree::kLeafSize) == 1);
+  CHECK(KdTree::node_capacity(KdTree::kLeafSize + 1) == 3);
 }
 
 TEST_CASE("k-d tree agrees with nanoflann on nearest distances") {
