@@ -1,9 +1,6 @@
 # The port layer: files, formats, the clock and the CLI. With fixtures/, the
-# only place that may use OpenCV (core, imgcodecs, imgproc), libpng, nlohmann-json and CLI11.
-# PNG files go through libpng (io/png_image.cpp); the CLI does not link OpenCV
-# imgcodecs, whose Debian dependencies (GDAL, ...) cost ~50 MB of resident memory.
+# only place that may use OpenCV (core, imgcodecs, imgproc), nlohmann-json and CLI11.
 find_package(ArtsegOpenCV REQUIRED)
-find_package(PNG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 
@@ -12,7 +9,7 @@ add_library(artseg_port STATIC)
 target_include_directories(artseg_port PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(artseg_port
   PUBLIC artseg_internal nlohmann_json::nlohmann_json
-  PRIVATE PNG::PNG ArtsegOpenCV::imgproc)
+  PRIVATE ArtsegOpenCV::imgcodecs ArtsegOpenCV::imgproc)
 artseg_set_warnings(artseg_port)
 
 # The command-line tool `artseg`. Each command is a source file that registers

@@ -17,7 +17,7 @@ ARTSEG_DEBIAN_PACKAGES=(
   # tests
   catch2
   # port layer: images, JSON, command line
-  libopencv-core-dev libopencv-imgcodecs-dev libopencv-imgproc-dev libpng-dev
+  libopencv-core-dev libopencv-imgcodecs-dev libopencv-imgproc-dev
   nlohmann-json3-dev libcli11-dev
   # cross builds and running their tests
   qemu-user g++-aarch64-linux-gnu g++-arm-linux-gnueabihf

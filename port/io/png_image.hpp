@@ -1,6 +1,6 @@
-// PNG files of the recording and result formats, through libpng:
+// PNG files of the recording and result formats, through OpenCV imgcodecs:
 // 16-bit single-channel depth, 8-bit single-channel masks, 8-bit RGB colour
-// (RGB in memory, as in the file).
+// (RGB in memory; OpenCV's BGR order is converted here and nowhere else).
 #pragma once
 
 #include <string>
@@ -10,7 +10,7 @@
 namespace artseg::io {
 
 // Each reader throws IoError naming the file when it is missing, not a PNG,
-// truncated or corrupted (libpng cannot decode it), or of the wrong bit depth
+// truncated or corrupted (OpenCV cannot decode it), or of the wrong bit depth
 // or channel count.
 DepthImage read_depth_png(const std::string& path);
 MaskImage read_mask_png(const std::string& path);
