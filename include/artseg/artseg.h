@@ -156,9 +156,9 @@ typedef struct artseg_config_t {
   uint32_t max_queries_per_frame;
   /* Pushed frames remembered (hand position, state); beyond it the records are thinned. Default 4096. */
   uint32_t max_frame_records;
-  /* Voxel edge of the stored clouds, m. Default 0.015. */
+  /* Voxel edge of the stored clouds, m. Default 0.015. Range [0.001, 1]. */
   double cloud_voxel_m;
-  /* Voxel edge of the alignment's query points, m. Default 0.05 (authors). */
+  /* Voxel edge of the alignment's query points, m. Default 0.05 (authors). Range [0.001, 1]. */
   double query_voxel_m;
   /* Points farther than this from the hand are not kept, m. Default 1.2. */
   double roi_radius_m;
@@ -372,7 +372,12 @@ ARTSEG_API size_t artseg_memory_required(const artseg_config_t* config,
  * until artseg_destroy), or, with buffer NULL, in one allocation of its own.
  * config NULL means the defaults. *estimator_out is set on ARTSEG_OK.
  * Errors: ARTSEG_ERR_NULL_ARGUMENT, ARTSEG_ERR_INVALID_CONFIG,
- * ARTSEG_ERR_INVALID_ARGUMENT (camera), ARTSEG_ERR_BUFFER_TOO_SMALL,
+ * ARTSEG_ERR_INVALID_ARGUMENT (camera; also, beyond what
+ * artseg_memory_required checks, a camera whose ray through some pixel is
+ * more than 89.4 degrees off the optical axis (|x/z| or |y/z| > 100), or
+ * whose distortion cannot be undone there (the inverse must map back to the
+ * pixel within 0.01 px)),
+ * ARTSEG_ERR_BUFFER_TOO_SMALL (checked first),
  * ARTSEG_ERR_OUT_OF_MEMORY (also when the bytes needed do not fit size_t). */
 ARTSEG_API artseg_status artseg_create(const artseg_config_t* config, const artseg_camera_t* camera,
                                        void* buffer, size_t buffer_bytes,

@@ -11,6 +11,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 
 // Range checks; the first failure's message names the field.
+// The smallest voxel edge of the clouds and queries, m.
+constexpr double kMinVoxelM = 0.001;
+
 class Checker {
  public:
   Checker(char* message, size_t message_size) : message_(message), size_(message_size) {}
@@ -149,8 +152,10 @@ extern "C" artseg_status artseg_config_validate(const artseg_config_t* config, c
   check.count("max_points_per_frame", config->max_points_per_frame, 100, 1000000);
   check.count("max_queries_per_frame", config->max_queries_per_frame, 8, 100000);
   check.count("max_frame_records", config->max_frame_records, 16, 10000000);
-  check.positive("cloud_voxel_m", config->cloud_voxel_m, 1.0);
-  check.positive("query_voxel_m", config->query_voxel_m, 1.0);
+  // At least 1 mm (a depth camera's resolution): a smaller edge overflowed
+  // the voxel keys' float-to-integer conversion (1e-300 is 0 as a float).
+  check.in_range("cloud_voxel_m", config->cloud_voxel_m, kMinVoxelM, 1.0);
+  check.in_range("query_voxel_m", config->query_voxel_m, kMinVoxelM, 1.0);
   check.positive("roi_radius_m", config->roi_radius_m, 100.0);
   check.positive("min_depth_m", config->min_depth_m, 100.0);
   check.positive("max_depth_m", config->max_depth_m, 100.0);

@@ -97,14 +97,17 @@ extern "C" artseg_status artseg_create(const artseg_config_t* config, const arts
     if (status != ARTSEG_OK) return status;
     const size_t needed = total_bytes(settings, *camera);
     if (needed == 0) return ARTSEG_ERR_OUT_OF_MEMORY;  // more than the address space
+    if (buffer != nullptr && buffer_bytes < needed) return ARTSEG_ERR_BUFFER_TOO_SMALL;
+    // Finite but absurd intrinsics (a distortion that cannot be undone, a
+    // centre at 1e300) would give NaN or infinite rays (found by fuzz_c_api:
+    // corpus/fuzz_c_api/crash_divergent_distortion, crash_huge_centre).
+    if (!to_camera(*camera).rays_well_defined()) return ARTSEG_ERR_INVALID_ARGUMENT;
     unsigned char* owned = nullptr;
     if (buffer == nullptr) {
       owned = new (std::nothrow) unsigned char[needed];
       if (owned == nullptr) return ARTSEG_ERR_OUT_OF_MEMORY;
       buffer = owned;
       buffer_bytes = needed;
-    } else if (buffer_bytes < needed) {
-      return ARTSEG_ERR_BUFFER_TOO_SMALL;
     }
     auto* base = static_cast<unsigned char*>(buffer);
     const auto address = reinterpret_cast<uintptr_t>(base);

@@ -20,9 +20,14 @@ inline size_t next_power_of_two(size_t n) {
 
 // 20 bits per axis with an offset (+-5 km at 1 cm, far beyond any depth
 // camera) and a tag in bit 60 (so two point classes never share a voxel).
+// Callers keep points finite and voxels >= 1 mm (the camera's rays and the
+// config are checked at create); a coordinate beyond +-2^40 cells anyway (or
+// NaN) goes to cell 0 rather than into an undefined float-to-integer cast.
 inline int64_t voxel_key(const Eigen::Vector3f& p, float inverse_voxel, uint64_t tag = 0) {
   const auto cell = [inverse_voxel](float x) {
-    const auto i = static_cast<int64_t>(std::floor(x * inverse_voxel)) + (int64_t{1} << 19);
+    const float scaled = std::floor(x * inverse_voxel);
+    if (!(std::abs(scaled) < 1099511627776.0f)) return int64_t{0};  // 2^40
+    const auto i = static_cast<int64_t>(scaled) + (int64_t{1} << 19);
     return i & ((int64_t{1} << 20) - 1);
   };
   return (static_cast<int64_t>(tag & 1u) << 60) | (cell(p.x()) << 40) | (cell(p.y()) << 20) | cell(p.z());

@@ -55,4 +55,24 @@ Vec2 PinholeCamera::pixel_to_normalized(double u_px, double v_px) const {
   return n;
 }
 
+bool PinholeCamera::rays_well_defined() const {
+  const auto ray_ok = [this](int u, int v) {
+    const Vec2 n = pixel_to_normalized(u, v);
+    // Written so that a NaN fails too.
+    if (!(std::abs(n.x()) <= kMaxRaySlope && std::abs(n.y()) <= kMaxRaySlope)) return false;
+    if (!has_distortion()) return true;
+    const Vec2 back = distort_and_map(n);
+    return std::abs(back.x() - u) <= kUndistortTolerancePx && std::abs(back.y() - v) <= kUndistortTolerancePx;
+  };
+  if (!has_distortion()) {
+    return ray_ok(0, 0) && ray_ok(width - 1, 0) && ray_ok(0, height - 1) && ray_ok(width - 1, height - 1);
+  }
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      if (!ray_ok(u, v)) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace artseg::geometry

@@ -24,6 +24,17 @@ struct PinholeCamera {
   // Pixel -> normalised coordinates of the ray through it (inverts the
   // distortion by fixed-point iteration; exact when there is none).
   Vec2 pixel_to_normalized(double u_px, double v_px) const;
+  // True when every pixel centre has a well-defined ray: finite, within
+  // kMaxRaySlope of the optical axis (|x/z|, |y/z|; 100 is 89.4 degrees), and
+  // with distortion, the iteration of pixel_to_normalized ends at a ray that
+  // maps back to the pixel within kUndistortTolerancePx. A valid camera
+  // (is_valid) can still fail: a finite but absurd centre, focal length or
+  // distortion coefficient (1e300, 1e-310) gives infinite or NaN rays.
+  // O(width * height) with distortion; the 4 corners without (the rays are
+  // then linear in the pixel).
+  bool rays_well_defined() const;
+  static constexpr double kUndistortTolerancePx = 0.01;
+  static constexpr double kMaxRaySlope = 100.0;
 
   // The 3D point on the ray through pixel (u, v) with depth z (along the
   // optical axis, as depth cameras measure it), in the camera frame.

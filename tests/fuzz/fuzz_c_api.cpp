@@ -3,17 +3,49 @@
 // depth and keypoint values (NaN, infinities, off-image, zero depth), states.
 // Every call must return a status in range; results must be what the header
 // promises (finite, unit axis, UNKNOWN on failure). Frames come from the mini
-// scene's ray caster on a 32 x 24 camera, so the estimator can really succeed.
+// scene's ray caster on a 48 x 36 camera (any size up to 64 x 48 when the
+// bytes say so), where the door is segmented, so estimates really succeed and
+// the per-frame state, mask and mask_from_depth calls are fuzzed on a solved
+// estimator too.
+//
+// Speed (one core, fuzz build: ASan + UBSan + coverage at -O1): the bytes
+// choose the same calls as before, but each one is cheap: the estimator's
+// iteration and point counts are bounded (fuzz_config), renders are cached per
+// camera and state (states are read in 0.01 steps), huge cameras (which
+// would overflow the size arithmetic) stop after memory_required and a
+// refused create, and the caller buffer is one allocation per process
+// (the bytes outside the part handed over are poisoned under ASan).
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "artseg/artseg.h"
 #include "support/mini_scene.hpp"
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ARTSEG_FUZZ_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define ARTSEG_FUZZ_ASAN 1
+#endif
+#if defined(ARTSEG_FUZZ_ASAN)
+#include <sanitizer/asan_interface.h>
+#define ARTSEG_POISON(p, n) ASAN_POISON_MEMORY_REGION(p, n)
+#define ARTSEG_UNPOISON(p, n) ASAN_UNPOISON_MEMORY_REGION(p, n)
+#else
+#define ARTSEG_POISON(p, n) ((void)(p), (void)(n))
+#define ARTSEG_UNPOISON(p, n) ((void)(p), (void)(n))
+#endif
 
 namespace {
 
@@ -29,6 +61,10 @@ class Bytes {
   }
   uint16_t u16() { return static_cast<uint16_t>(u8() | (u8() << 8)); }
   double unit() { return u16() / 65535.0; }
+  // A joint state in [-0.1, 1.1] in steps of 0.01 (so renders can be cached):
+  // step k = round(unit * 120), state = k / 100 - 0.1.
+  int state_step() { return static_cast<int>(std::lround(unit() * kStateSteps)); }
+  static constexpr int kStateSteps = 120;
   // A float that is often special.
   float special_float() {
     static constexpr float kSpecials[] = {std::numeric_limits<float>::quiet_NaN(),
@@ -50,6 +86,24 @@ class Bytes {
   const uint8_t* data_;
   size_t size_;
 };
+
+// Frames buffered by the estimator under test (max_frames is bounded to it).
+constexpr uint32_t kMaxFrames = 5;
+// Calls after create per input (each reads its own bytes; fewer when they run out).
+constexpr int kMaxCalls = 32;
+// The default camera (the door is segmented at this size) and the largest one
+// that gets frames; larger ones only go through memory_required and create.
+constexpr int kWidth = 48, kHeight = 36;
+constexpr int kMaxWidth = 64, kMaxHeight = 48;
+// Image sides for the size-arithmetic probe: refused (0 is drawn elsewhere,
+// > 16384), the largest accepted, and sizes whose products are large.
+constexpr uint32_t kProbeSides[] = {0xFFFFFFFFu, 16385, 16384, 16383, 65536, 0x80000000u, 1, 4096};
+// Above this, create gets a small caller buffer (and must refuse it): a
+// fuzz input never allocates what a 16384 x 16384 camera needs.
+constexpr size_t kMaxCreateBytes = size_t{64} << 20;
+
+double state_of(int step) { return step / 100.0 - 0.1; }
+constexpr int kBackgroundStep = 10;  // state 0: the door closed
 
 void require(bool ok) {
   if (!ok) std::abort();
@@ -79,7 +133,7 @@ void check_result(artseg_status status, const artseg_result_t& r) {
 // The config: defaults with a few raw byte writes anywhere in the struct.
 // Validation sees them all; the estimator then gets the expensive counts
 // bounded so one input stays fast.
-artseg_config_t fuzz_config(Bytes& in) {
+artseg_config_t fuzz_config(Bytes& in, bool& valid) {
   artseg_config_t config;
   artseg_config_default(&config);
   const int writes = in.u8() % 6;
@@ -94,42 +148,86 @@ artseg_config_t fuzz_config(Bytes& in) {
   require(status == ARTSEG_OK || status == ARTSEG_ERR_INVALID_CONFIG);
   if (message_size > 0) require(std::memchr(message, '\0', message_size) != nullptr);
   if (status == ARTSEG_OK) require(message_size == 0 || message[0] == '\0');
-  if (status != ARTSEG_OK) return config;  // the estimator must refuse it too
-  artseg_config_t defaults;
-  artseg_config_default(&defaults);
-  if (config.ransac_iterations > 200) config.ransac_iterations = defaults.ransac_iterations;
-  if (config.max_points_per_frame > 1000) config.max_points_per_frame = 1000;  // 32 x 24 = 768 pixels
-  if (config.max_queries_per_frame > 512) config.max_queries_per_frame = 512;
-  if (config.max_frame_records > 256) config.max_frame_records = 256;
-  if (config.icp_iterations > 12) config.icp_iterations = defaults.icp_iterations;
-  if (config.lm_iterations > 12) config.lm_iterations = defaults.lm_iterations;
-  if (config.refine_iterations > 12) config.refine_iterations = defaults.refine_iterations;
-  if (config.refine_rounds > 3) config.refine_rounds = defaults.refine_rounds;
-  if (config.refine_max_points > 4000) config.refine_max_points = 4000;
-  // The image is 32 x 24, not 512 x 424: a part has tens of points, not thousands.
-  if (config.cluster_min_points > 8) config.cluster_min_points = 8;
+  valid = status == ARTSEG_OK;
+  if (!valid) return config;  // the estimator must refuse it too
+  // The estimator's work grows with these counts; bounded, one input takes
+  // milliseconds, not seconds, and every stage still runs (the alignment's
+  // local and global phases, refinement, buffer eviction, record thinning).
+  const auto at_most = [](uint32_t& count, uint32_t bound) { count = std::min(count, bound); };
+  at_most(config.max_frames, kMaxFrames);
+  at_most(config.min_frames, config.max_frames);
+  at_most(config.ransac_iterations, 20);
+  at_most(config.max_points_per_frame, 160);
+  at_most(config.max_queries_per_frame, 24);
+  at_most(config.max_frame_records, 32);
+  at_most(config.icp_iterations, 3);
+  at_most(config.icp_local_iterations, 2);
+  at_most(config.lm_iterations, 3);
+  at_most(config.refine_iterations, 3);
+  at_most(config.refine_rounds, 2);
+  at_most(config.refine_max_points, 128);
+  // The image is small, not 512 x 424: a part has tens of points, not thousands.
+  at_most(config.cluster_min_points, 8);
   return config;
 }
 
+// The door on a camera of the given size, with the mini scene's field of view.
 struct Scene {
   artseg::test::MiniScene scene = artseg::test::cabinet_door();
-  // The mini scene's own 192 x 144 camera (where the door is segmented), or a
-  // small one of the same field of view.
-  Scene(int width, int height, bool full) {
-    if (full) return;
+  std::map<int, std::vector<uint16_t>> renders;  // by state step
+  Scene(int width, int height) {
     scene.camera.width = width;
     scene.camera.height = height;
     scene.camera.fx = scene.camera.fy = 28.0 * width / 32.0;
     scene.camera.cx = width / 2.0;
     scene.camera.cy = height / 2.0;
   }
+  // The depth image (mm) at a state step: rendered once per process.
+  const std::vector<uint16_t>& depth(int step) {
+    auto it = renders.find(step);
+    if (it == renders.end()) {
+      std::vector<uint16_t> dense;
+      std::vector<uint8_t> part;
+      scene.render(state_of(step), dense, part);
+      it = renders.emplace(step, std::move(dense)).first;
+    }
+    return it->second;
+  }
+};
+
+// One scene per camera size, kept for the process (at most 64 sizes at a
+// time, of at most 121 renders of at most 64 x 48 pixels).
+Scene& scene_for(int width, int height) {
+  static std::map<std::pair<int, int>, Scene> scenes;
+  if (scenes.size() >= 64) scenes.clear();  // bounds the cache to ~50 MB
+  auto it = scenes.find({width, height});
+  if (it == scenes.end()) it = scenes.emplace(std::make_pair(width, height), Scene(width, height)).first;
+  return it->second;
+}
+
+// The caller buffer: one allocation per process, grown when needed. Only
+// [offset, offset + bytes) is handed to create, filled with a fixed pattern
+// (not zeros: the estimator must not rely on zeroed memory); under ASan the
+// rest is poisoned, so a write past the bytes given is still caught.
+class CallerBuffer {
+ public:
+  unsigned char* lend(size_t offset, size_t bytes) {
+    if (storage_.size() < offset + bytes) storage_.resize(offset + bytes);
+    ARTSEG_UNPOISON(storage_.data(), storage_.size());
+    std::memset(storage_.data() + offset, 0xA5, bytes);
+    ARTSEG_POISON(storage_.data(), offset);
+    ARTSEG_POISON(storage_.data() + offset + bytes, storage_.size() - offset - bytes);
+    return storage_.data() + offset;
+  }
+  void give_back() { ARTSEG_UNPOISON(storage_.data(), storage_.size()); }
+
+ private:
+  std::vector<unsigned char> storage_;
 };
 
 // The door's depth at `state`, copied into rows of `stride`, then spoiled in a few rectangles.
-std::vector<uint16_t> fuzz_depth(Bytes& in, const Scene& s, double state, size_t stride) {
-  std::vector<uint16_t> dense;
-  std::vector<uint8_t> part;
-  s.scene.render(state, dense, part);
+std::vector<uint16_t> fuzz_depth(Bytes& in, Scene& s, int step, size_t stride) {
+  const std::vector<uint16_t>& dense = s.depth(step);
   const auto w = static_cast<size_t>(s.scene.camera.width);
   const auto h = static_cast<size_t>(s.scene.camera.height);
   std::vector<uint16_t> depth(stride * h, 0);
@@ -169,10 +267,17 @@ size_t fuzz_stride(Bytes& in, size_t width) {
   return width + b % 3;
 }
 
-// ARTSEG_FUZZ_TRACE=1 prints each call and its status (to read a crasher).
+// ARTSEG_FUZZ_TRACE=1 prints each call, its status and the milliseconds
+// since the previous line (the harness's work included): to read a crasher,
+// and to see where an input spends its time.
 void trace(const char* call, artseg_status status) {
   static const bool enabled = std::getenv("ARTSEG_FUZZ_TRACE") != nullptr;
-  if (enabled) std::fprintf(stderr, "fuzz_c_api: %s -> %s\n", call, artseg_status_name(status));
+  if (!enabled) return;
+  static auto last = std::chrono::steady_clock::now();
+  const auto now = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - last).count();
+  last = now;
+  std::fprintf(stderr, "fuzz_c_api: %s -> %s (%.2f ms)\n", call, artseg_status_name(status), ms);
 }
 
 double counter_clock(void* user) {
@@ -185,53 +290,76 @@ double counter_clock(void* user) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Bytes in(data, size);
-  const artseg_config_t config = fuzz_config(in);
+  trace("input", ARTSEG_OK);
+  bool config_ok = false;
+  const artseg_config_t config = fuzz_config(in, config_ok);
 
-  // The camera: 32 x 24 or any size up to 40 x 40 (zero included); sometimes
-  // spoiled. (At this size the door is too small to be segmented: estimates
-  // end in no_segmentation. The mini scene's 192 x 144 camera, where they
-  // succeed, took minutes per input under the fuzz build's instrumentation;
-  // the success path is covered by the replay of the same entry in the gcc
-  // trees and by tests/reliability.)
-  int width = 32, height = 24;
+  // The camera: 48 x 36 or any size up to 64 x 48 (zero included); sometimes
+  // spoiled, or huge (size arithmetic that would overflow).
+  int width = kWidth, height = kHeight;
   const uint8_t size_choice = in.u8() % 8;
   if (size_choice == 0) {
-    width = in.u8() % 41;
-    height = in.u8() % 41;
+    width = in.u8() % (kMaxWidth + 1);
+    height = in.u8() % (kMaxHeight + 1);
   }
-  const Scene scene(std::max(width, 1), std::max(height, 1), false);
-  artseg_camera_t camera = artseg::test::to_c_camera(scene.scene.camera);
+  artseg_camera_t camera = artseg::test::to_c_camera(Scene(std::max(width, 1), std::max(height, 1)).scene.camera);
   camera.width = static_cast<uint32_t>(width);
   camera.height = static_cast<uint32_t>(height);
-  switch (in.u8() % 10) {
+  const uint8_t camera_choice = in.u8() % 10;
+  const bool intrinsics_spoiled = camera_choice <= 3;
+  switch (camera_choice) {
     case 0: camera.fx = in.special_double(); break;
     case 1: camera.cy = in.special_double(); break;
     case 2: camera.distortion[in.u8() % 5] = in.special_double(); break;
     case 3: camera.depth_unit_m = in.special_double(); break;
-    case 4: camera.width = 0xFFFFFFFFu >> (in.u8() % 17); break;  // > 16384: refused
+    case 4: {  // huge: refused (> 16384), or accepted with a huge product
+      constexpr size_t kSides = sizeof kProbeSides / sizeof kProbeSides[0];
+      const uint8_t b = in.u8();
+      camera.width = kProbeSides[b % kSides];
+      camera.height = kProbeSides[b / kSides % kSides];
+      break;
+    }
     default: break;
   }
+  const bool side_ok = camera.width >= 1 && camera.width <= 16384 && camera.height >= 1 && camera.height <= 16384;
   const size_t needed = artseg_memory_required(&config, &camera);
+  // A size_t of 64 bits holds what any accepted camera needs.
+  if (sizeof(size_t) >= 8 && side_ok && config_ok) require(needed > 0 || intrinsics_spoiled);
+  if (!side_ok) require(needed == 0);
   artseg_estimator* e = nullptr;
-  std::vector<unsigned char> buffer;
+  static CallerBuffer buffer;
   artseg_status status;
+  if (needed > kMaxCreateBytes || (needed > 0 && (camera.width > kMaxWidth || camera.height > kMaxHeight))) {
+    // Too large to create here: a caller buffer that is too small must be refused.
+    unsigned char* small = buffer.lend(0, 4096);
+    status = artseg_create(&config, &camera, small, 4096, &e);
+    buffer.give_back();
+    trace("create (huge camera)", status);
+    require(status == ARTSEG_ERR_BUFFER_TOO_SMALL && e == nullptr);
+    return 0;
+  }
   if (in.u8() % 2 == 0 && needed > 0) {
     const size_t short_by = in.u8() % 4 == 0 ? 1 + in.u8() : 0;
     const size_t bytes = needed > short_by ? needed - short_by : 0;
     const size_t offset = in.u8() % 64;
-    buffer.resize(bytes + offset);
-    status = artseg_create(&config, &camera, buffer.data() + offset, bytes, &e);
-    require(short_by == 0 ? status == ARTSEG_OK : status == ARTSEG_ERR_BUFFER_TOO_SMALL);
+    status = artseg_create(&config, &camera, buffer.lend(offset, bytes), bytes, &e);
+    // A spoiled distortion can be one that cannot be undone: refused at create.
+    const bool undone = status != ARTSEG_ERR_INVALID_ARGUMENT || !intrinsics_spoiled;
+    require(short_by == 0 ? status == ARTSEG_OK || !undone : status == ARTSEG_ERR_BUFFER_TOO_SMALL);
   } else {
     status = artseg_create(&config, &camera, nullptr, 0, &e);
-    require(needed > 0 ? status == ARTSEG_OK : status != ARTSEG_OK);
+    const bool undone = status != ARTSEG_ERR_INVALID_ARGUMENT || !intrinsics_spoiled;
+    require(needed > 0 ? status == ARTSEG_OK || !undone : status != ARTSEG_OK);
   }
   require_status(status);
   trace("create", status);
   if (status != ARTSEG_OK) {
     require(e == nullptr);
+    buffer.give_back();
     return 0;
   }
+  // The frames are rendered at the camera's final size (at most 64 x 48 here).
+  Scene& scene = scene_for(static_cast<int>(camera.width), static_cast<int>(camera.height));
   const auto w = static_cast<size_t>(camera.width);
   const auto h = static_cast<size_t>(camera.height);
   double clock_s = 0.0;
@@ -239,12 +367,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   size_t pushed = 0;
   bool solved = false;
   artseg_result_t result;
-  for (int op = 0; op < 48 && !in.empty(); ++op) {
-    const double state = in.unit() * 1.2 - 0.1;
+  for (int op = 0; op < kMaxCalls && !in.empty(); ++op) {
+    const int step = in.state_step();
+    const double state = state_of(step);
     switch (in.u8() % 9) {
       case 0: {
         const size_t stride = fuzz_stride(in, w);
-        const std::vector<uint16_t> depth = fuzz_depth(in, scene, 0.0, std::max(stride, w));
+        const std::vector<uint16_t> depth = fuzz_depth(in, scene, kBackgroundStep, std::max(stride, w));
         status = artseg_set_background(e, depth.data(), stride);
         trace("set_background", status);
         require(stride < w ? status == ARTSEG_ERR_INVALID_ARGUMENT : status == ARTSEG_OK);
@@ -259,7 +388,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       case 2:
       case 3: {
         const size_t stride = fuzz_stride(in, w);
-        const std::vector<uint16_t> depth = fuzz_depth(in, scene, state, std::max(stride, w));
+        const std::vector<uint16_t> depth = fuzz_depth(in, scene, step, std::max(stride, w));
         const std::vector<float> keypoints = fuzz_keypoints(in, scene, state);
         const bool with_mask = in.u8() % 4 == 0;
         const size_t mask_stride = with_mask ? fuzz_stride(in, w) : 0;
@@ -314,7 +443,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       }
       case 7: {
         const size_t stride = fuzz_stride(in, w);
-        const std::vector<uint16_t> depth = fuzz_depth(in, scene, state, std::max(stride, w));
+        const std::vector<uint16_t> depth = fuzz_depth(in, scene, step, std::max(stride, w));
         std::vector<uint8_t> mask(w * h, 7);
         const double mask_state = in.u8() % 4 == 0 ? in.special_double() : state;
         status = artseg_mask_from_depth(e, depth.data(), stride, nullptr, 0, mask_state, mask.data(), w);
@@ -334,5 +463,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
   }
   artseg_destroy(e);
+  buffer.give_back();
   return 0;
 }

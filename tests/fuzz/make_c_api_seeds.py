@@ -4,7 +4,7 @@ in the layout fuzz_c_api.cpp reads (see its Bytes readers, in call order), each 
 meaningful call sequence the fuzzer then mutates. Run from tests/fuzz/."""
 import struct
 
-def state(s):  # fuzz_c_api: state = unit * 1.2 - 0.1, unit = u16 / 65535
+def state(s):  # fuzz_c_api: step = round(u16 / 65535 * 120), state = step / 100 - 0.1
     return struct.pack('<H', round((s + 0.1) / 1.2 * 65535))
 
 def config(writes=(), message_size=0):
@@ -13,7 +13,7 @@ def config(writes=(), message_size=0):
         b += struct.pack('<HB', offset, value)
     return b + bytes([message_size])
 
-def camera(size=None, spoil=9):  # size None: 32 x 24; else (w, h) up to 40
+def camera(size=None, spoil=9):  # size None: 48 x 36; else (w, h) up to 64 x 48
     b = bytes([2]) if size is None else bytes([0, size[0], size[1]])
     return b + bytes([spoil])
 
@@ -36,8 +36,8 @@ def push(s, stride=STRIDE_W, keypoint_spoils=(), keypoints=True, mask=False):
     for index, special in keypoint_spoils:
         b += bytes([index, special])
     b += bytes([1])                      # no hand shift
-    # with a mask: its stride (width + 2), then 204 fill steps of 4 over its 34 x 24 bytes
-    b += (bytes([0, 2]) + bytes([3] * 204)) if mask else bytes([1])
+    # with a mask: its stride (width + 2), then 450 fill steps of 4 over its 50 x 36 bytes
+    b += (bytes([0, 2]) + bytes([3] * (50 * 36 // 4))) if mask else bytes([1])
     return b + bytes([1 if keypoints else 0])
 
 def estimate():
@@ -74,7 +74,9 @@ seeds = {
     'seed_config_valid': config(writes=((0, 0xff), (8, 20)), message_size=64) + camera() + create() +
                          background() + opening(5) + estimate(),
     'seed_odd_camera': config() + camera(size=(17, 9)) + create() + background() + opening(5) + estimate(),
-    'seed_zero_camera': config() + camera(size=(0, 24)) + create(),
+    'seed_zero_camera': config() + camera(size=(0, 36)) + create(),
+    # a 16384 x 16384 camera (probe sides 2, 2): memory_required > 0, create refuses a small buffer
+    'seed_huge_accepted_camera': config() + camera(spoil=4) + bytes([2 + 8 * 2]),
     'seed_huge_camera': config() + camera(spoil=4) + bytes([0]) + create(),
 }
 for name, data in seeds.items():

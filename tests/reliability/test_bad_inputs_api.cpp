@@ -237,6 +237,51 @@ TEST_CASE("camera sizes: zero, beyond the limit, and a size whose bytes overflow
     c.depth_unit_m = 1.0;  // a metre per count: no depth sensor works like that
     refused(c);
   }
+  SECTION("finite but absurd distortion, centre or focal length: create refuses it (no NaN rays)") {
+    // Found by fuzz_c_api (corpus/fuzz_c_api/crash_divergent_distortion):
+    // p1 = -1e300 passed the finite check, the undistortion diverged and the
+    // NaN rays reached a float-to-integer conversion (UB) in the voxeliser.
+    for (int k = 0; k < 5; ++k) {
+      for (double v : {-1e300, 1e300, -1e3, 50.0}) {
+        INFO("distortion[" << k << "] = " << v);
+        artseg_camera_t c = good;
+        c.distortion[k] = v;
+        CHECK(artseg_memory_required(nullptr, &c) > 0);  // the cheap checks pass
+        CHECK(artseg_create(nullptr, &c, nullptr, 0, &e) == ARTSEG_ERR_INVALID_ARGUMENT);
+        CHECK(e == nullptr);
+        // A caller buffer too small is still reported first.
+        unsigned char small[64];
+        CHECK(artseg_create(nullptr, &c, small, sizeof small, &e) == ARTSEG_ERR_BUFFER_TOO_SMALL);
+      }
+    }
+    // Found by fuzz_c_api (corpus/fuzz_c_api/crash_huge_centre): a finite
+    // centre or focal length that puts a ray beyond 89.4 degrees off the
+    // axis (infinite as a float) is refused too.
+    const auto rays_refused = [&](const artseg_camera_t& c) {
+      CHECK(artseg_memory_required(nullptr, &c) > 0);
+      CHECK(artseg_create(nullptr, &c, nullptr, 0, &e) == ARTSEG_ERR_INVALID_ARGUMENT);
+      CHECK(e == nullptr);
+    };
+    artseg_camera_t c = good;
+    c.cy = 1e300;
+    rays_refused(c);
+    c = good;
+    c.cx = -1e300;
+    rays_refused(c);
+    c = good;
+    c.fx = 1e-310;  // positive, but every off-centre ray is infinite
+    rays_refused(c);
+    c = good;
+    c.fy = 1e-3;  // a ray 1e5 off the axis at the image edge
+    rays_refused(c);
+    // A depth camera's mild distortion (Kinect v2-like) is undone everywhere.
+    c = good;
+    c.distortion[0] = 0.09;
+    c.distortion[1] = -0.27;
+    c.distortion[4] = 0.09;
+    REQUIRE(artseg_create(nullptr, &c, nullptr, 0, &e) == ARTSEG_OK);
+    artseg_destroy(e);
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -534,7 +579,9 @@ const Spoil kSpoils[] = {
     ARTSEG_SPOIL(max_frame_records, 15u),
     ARTSEG_SPOIL(max_frame_records, UINT32_MAX),
     ARTSEG_SPOIL(cloud_voxel_m, 0.0),
+    ARTSEG_SPOIL(cloud_voxel_m, 1e-300),  // below 1 mm (0 as a float: infinite voxel keys)
     ARTSEG_SPOIL(query_voxel_m, kNan),
+    ARTSEG_SPOIL(query_voxel_m, 0.0009),
     ARTSEG_SPOIL(roi_radius_m, -1.0),
     ARTSEG_SPOIL(min_depth_m, 0.0),
     ARTSEG_SPOIL(min_depth_m, 5.0),  // above max_depth_m
