@@ -8,12 +8,13 @@ find_package(Threads REQUIRED)
 target_link_libraries(test_threads PRIVATE Threads::Threads)
 
 # Its own executable: it replaces the global operator new to measure the heap.
-# Label "soak": 10,000 frames in the dev tree; the sanitize tree, where every
-# access is checked and the run is much slower, soaks a shorter stream.
+# Label "soak": 10,000 frames in the dev tree; the sanitize tree (where every
+# access is checked, ARTSEG_SANITIZED_BUILD) and cross trees run under an
+# emulator (ARTSEG_EMULATED_BUILD) soak 2,000 (test_soak.cpp states the sizes).
 artseg_add_test(test_soak test_soak.cpp)
 set_tests_properties(test_soak PROPERTIES LABELS soak)
-if(ARTSEG_SANITIZE)
-  set_tests_properties(test_soak PROPERTIES ENVIRONMENT ARTSEG_SOAK_FRAMES=2000)
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  target_compile_definitions(test_soak PRIVATE ARTSEG_EMULATED_BUILD=1)
 endif()
 # The replacement operators free what malloc returned, which GCC cannot see through.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -77,6 +77,13 @@ artseg_status estimate_with_spoiled_keypoints(const Stream& s, Spoil spoil) {
   return status;
 }
 
+// `camera` with one field changed.
+template <typename T>
+artseg_camera_t with(artseg_camera_t camera, T artseg_camera_t::*field, T value) {
+  camera.*field = value;
+  return camera;
+}
+
 std::string config_message(const artseg_config_t& config, artseg_status& status) {
   char message[256];
   status = artseg_config_validate(&config, message, sizeof message);
@@ -161,24 +168,12 @@ TEST_CASE("camera sizes: zero, beyond the limit, and a size whose bytes overflow
     CHECK(artseg_create(nullptr, &camera, nullptr, 0, &e) == ARTSEG_ERR_INVALID_ARGUMENT);
     CHECK(e == nullptr);
   };
-  SECTION("zero width") {
-    artseg_camera_t c = good;
-    c.width = 0;
-    refused(c);
-  }
-  SECTION("zero height") {
-    artseg_camera_t c = good;
-    c.height = 0;
-    refused(c);
-  }
+  SECTION("zero width") { refused(with(good, &artseg_camera_t::width, 0u)); }
+  SECTION("zero height") { refused(with(good, &artseg_camera_t::height, 0u)); }
   SECTION("a side beyond 16384 px, up to UINT32_MAX") {
     for (uint32_t side : {16385u, 1u << 20, 1u << 31, UINT32_MAX}) {
-      artseg_camera_t c = good;
-      c.width = side;
-      refused(c);
-      c = good;
-      c.height = side;
-      refused(c);
+      refused(with(good, &artseg_camera_t::width, side));
+      refused(with(good, &artseg_camera_t::height, side));
     }
   }
   SECTION("16384 x 16384: the byte count does not fit a 32-bit size_t") {
@@ -210,24 +205,15 @@ TEST_CASE("camera sizes: zero, beyond the limit, and a size whose bytes overflow
     const double spoiled[] = {kNan, kInf, -kInf, 0.0, -1.0};
     for (double v : spoiled) {
       INFO("value " << v);
-      artseg_camera_t c = good;
-      c.fx = v;
-      refused(c);
-      c = good;
-      c.fy = v;
-      refused(c);
-      c = good;
-      c.depth_unit_m = v;  // the depth's scale: NaN, infinite, zero or negative depth
-      refused(c);
+      refused(with(good, &artseg_camera_t::fx, v));
+      refused(with(good, &artseg_camera_t::fy, v));
+      // The depth's scale: NaN, infinite, zero or negative depth.
+      refused(with(good, &artseg_camera_t::depth_unit_m, v));
       if (!std::isfinite(v)) {
-        c = good;
-        c.cx = v;
-        refused(c);
-        c = good;
-        c.cy = v;
-        refused(c);
+        refused(with(good, &artseg_camera_t::cx, v));
+        refused(with(good, &artseg_camera_t::cy, v));
         for (int k = 0; k < 5; ++k) {
-          c = good;
+          artseg_camera_t c = good;
           c.distortion[k] = v;
           refused(c);
         }

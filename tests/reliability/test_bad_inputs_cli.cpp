@@ -12,13 +12,13 @@
 #include <vector>
 
 #include <catch2/catch.hpp>
-#include <sys/wait.h>
 
 #include "io/atomic_file.hpp"
 #include "io/openpose_keypoints.hpp"
 #include "io/png_image.hpp"
 #include "io/recording_paths.hpp"
 #include "io/recording_writer.hpp"
+#include "cli_runner.hpp"
 #include "port_test_support.hpp"
 #include "support/mini_scene.hpp"
 
@@ -28,35 +28,11 @@ using namespace artseg;
 
 namespace {
 
-#ifdef ARTSEG_CLI_EMULATOR
-const std::string kCliPrefix = std::string(ARTSEG_CLI_EMULATOR) + " ";
-#else
-const std::string kCliPrefix;
-#endif
+using test::CliRun;
+using test::quoted;
+using test::run_cli;
 
 constexpr int kFrames = 8;
-
-std::string shell_quoted(const std::string& text) { return "'" + text + "'"; }
-
-struct CliRun {
-  int exit_code = -1;
-  std::string err;
-};
-
-CliRun run_cli(const std::string& arguments) {
-  test::ScratchDir scratch("cli-rel");
-  const std::string out_path = scratch / "out.txt";
-  const std::string err_path = scratch / "err.txt";
-  const std::string command = kCliPrefix + shell_quoted(ARTSEG_CLI_PATH) + " " + arguments + " > " + shell_quoted(out_path) +
-                              " 2> " + shell_quoted(err_path) + " < /dev/null";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  REQUIRE(status != -1);
-  REQUIRE(WIFEXITED(status));  // a signal (a crash) fails here
-  run.exit_code = WEXITSTATUS(status);
-  run.err = io::read_file_text(err_path);
-  return run;
-}
 
 // The mini scene's door (192 x 144 camera), opening over kFrames frames.
 io::Recording door_recording() {
@@ -93,7 +69,10 @@ struct Case {
   std::string out = dir / "out";
   Case() { io::write_recording(recording, door_recording()); }
   std::string frame(int index, io::FrameFileKind kind) const { return io::frame_file(recording, index, kind); }
-  CliRun estimate() const { return run_cli("estimate " + shell_quoted(recording) + " --out " + shell_quoted(out) + " --quiet"); }
+  CliRun estimate() const { return estimate_into(out); }
+  CliRun estimate_into(const std::string& out_folder) const {
+    return run_cli("estimate " + quoted(recording) + " --out " + quoted(out_folder) + " --quiet");
+  }
 };
 
 // The out folder holds nothing a reader could take for a result: at most the
@@ -124,6 +103,13 @@ void check_refused(const Case& c, const CliRun& run, const std::string& file, co
 }
 
 std::string bytes_of(const std::string& path) { return io::read_file_text(path); }
+
+// A keypoint file with one person whose right hand holds `count` copies of `value`.
+std::string right_hand_json(int count, const std::string& value) {
+  std::string values;
+  for (int k = 0; k < count; ++k) values += std::string(k > 0 ? ", " : "") + value;
+  return "{\"version\": 1.3, \"people\": [{\"hand_right_keypoints_2d\": [" + values + "]}]}";
+}
 
 }  // namespace
 
@@ -215,17 +201,11 @@ TEST_CASE("CLI: JSON that is not JSON, and JSON with the wrong types") {
     check_refused(c, c.estimate(), "frames/000006_keypoints.json", "people");
   }
   SECTION("a keypoint file: the hand holds strings") {
-    std::string values;
-    for (int k = 0; k < 63; ++k) values += std::string(k > 0 ? ", " : "") + "\"1\"";
-    io::write_file_atomic(c.frame(2, io::FrameFileKind::kKeypoints),
-                          "{\"version\": 1.3, \"people\": [{\"hand_right_keypoints_2d\": [" + values + "]}]}");
+    io::write_file_atomic(c.frame(2, io::FrameFileKind::kKeypoints), right_hand_json(63, "\"1\""));
     check_refused(c, c.estimate(), "frames/000002_keypoints.json", "hand_right_keypoints_2d");
   }
   SECTION("a keypoint file: the hand holds 62 numbers, not 63") {
-    std::string values;
-    for (int k = 0; k < 62; ++k) values += std::string(k > 0 ? ", " : "") + "1";
-    io::write_file_atomic(c.frame(2, io::FrameFileKind::kKeypoints),
-                          "{\"version\": 1.3, \"people\": [{\"hand_right_keypoints_2d\": [" + values + "]}]}");
+    io::write_file_atomic(c.frame(2, io::FrameFileKind::kKeypoints), right_hand_json(62, "1"));
     check_refused(c, c.estimate(), "frames/000002_keypoints.json", "63");
   }
 }
@@ -271,22 +251,17 @@ TEST_CASE("CLI: an unwritable output folder") {
   // goes under a regular file instead, which nobody can create a folder in.
   Case c;
   io::write_file_atomic(c.dir / "a_file", "not a folder");
-  SECTION("--out under a regular file") {
-    const std::string out = c.dir / "a_file/out";
-    const CliRun run = run_cli("estimate " + shell_quoted(c.recording) + " --out " + shell_quoted(out) + " --quiet");
+  // `estimate --out out_folder`, a folder that cannot be created: exit 1, an
+  // error naming it, and the file in the way untouched.
+  const auto check_cannot_create = [&c](const std::string& out_folder, const std::string& named) {
+    const CliRun run = c.estimate_into(out_folder);
     INFO("stderr: " << run.err);
     CHECK(run.exit_code == 1);
-    CHECK_THAT(run.err, Contains("error") && Contains("a_file/out") && Contains("cannot create folder"));
+    CHECK_THAT(run.err, Contains("error") && Contains(named) && Contains("cannot create folder"));
     CHECK(bytes_of(c.dir / "a_file") == "not a folder");
-  }
-  SECTION("--out is a regular file") {
-    const std::string out = c.dir / "a_file";
-    const CliRun run = run_cli("estimate " + shell_quoted(c.recording) + " --out " + shell_quoted(out) + " --quiet");
-    INFO("stderr: " << run.err);
-    CHECK(run.exit_code == 1);
-    CHECK_THAT(run.err, Contains("error") && Contains("a_file") && Contains("cannot create folder"));
-    CHECK(bytes_of(c.dir / "a_file") == "not a folder");
-  }
+  };
+  SECTION("--out under a regular file") { check_cannot_create(c.dir / "a_file/out", "a_file/out"); }
+  SECTION("--out is a regular file") { check_cannot_create(c.dir / "a_file", "a_file"); }
   SECTION("--out/masks is a regular file: the masks cannot be placed, so no result.json") {
     fs::create_directories(c.out);
     io::write_file_atomic(io::join_path(c.out, io::kMasksFolder), "in the way");

@@ -9,13 +9,20 @@
 // real detector and camera produce mixed in: frames without a detection,
 // NaN keypoints, a frame of zero depth, a detector jump.
 //
-// ARTSEG_SOAK_FRAMES overrides the frame count (the sanitize tree runs a
-// shorter stream: tests/reliability/CMakeLists.txt).
+// Sizes: 10,000 frames (kFullFrames) in native builds (the dev tree); 2,000
+// (kReducedFrames) where every frame costs 10-50x more: the sanitize tree
+// (ARTSEG_SANITIZED_BUILD) and cross builds run under qemu
+// (ARTSEG_EMULATED_BUILD, tests/reliability/CMakeLists.txt), where 10,000
+// frames took 511 s. max_frame_records shrinks with the stream (4096 at
+// 10,000 frames, 819 at 2,000), so the reduced stream is thinned too.
+// ARTSEG_SOAK_FRAMES overrides the frame count (at least 1,000).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 #include <new>
@@ -62,10 +69,24 @@ void counted_free(void* p) noexcept {
   std::free(raw);
 }
 
+constexpr int kFullFrames = 10000;
+constexpr int kReducedFrames = 2000;
+#if defined(ARTSEG_SANITIZED_BUILD) || defined(ARTSEG_EMULATED_BUILD)
+constexpr int kDefaultFrames = kReducedFrames;
+#else
+constexpr int kDefaultFrames = kFullFrames;
+#endif
+
 int soak_frames() {
   const char* text = std::getenv("ARTSEG_SOAK_FRAMES");
-  const int frames = text != nullptr ? std::atoi(text) : 10000;
+  const int frames = text != nullptr ? std::atoi(text) : kDefaultFrames;
   return frames >= 1000 ? frames : 1000;
+}
+
+// The default max_frame_records at kFullFrames, scaled down with a shorter stream.
+uint32_t frame_records_for(int frames, uint32_t full_stream_records) {
+  const long long scaled = static_cast<long long>(full_stream_records) * std::min(frames, kFullFrames) / kFullFrames;
+  return static_cast<uint32_t>(std::max(16LL, scaled));
 }
 
 }  // namespace
@@ -86,13 +107,14 @@ TEST_CASE("soak: a long stream with estimates in between stays within memory_req
   artseg::test::MiniScene scene = artseg::test::cabinet_door();
   const artseg_camera_t camera = artseg::test::to_c_camera(scene.camera);
   const size_t w = camera.width;
+  const int frames = soak_frames();
   artseg_config_t config;
   artseg_config_default(&config);
+  config.max_frame_records = frame_records_for(frames, config.max_frame_records);
   const size_t memory_required = artseg_memory_required(&config, &camera);
   REQUIRE(memory_required > 0);
 
   // Pre-rendered frames (the renderer allocates; the estimator must not).
-  const int frames = soak_frames();
   const int distinct = 200;
   const double last_state = 1.0;  // rad, about 57 degrees
   std::vector<std::vector<uint16_t>> depth(distinct);
@@ -178,7 +200,7 @@ TEST_CASE("soak: a long stream with estimates in between stays within memory_req
   g_counting = false;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  WARN("soak: " << frames << " frames, " << estimates << " estimates (" << estimates_ok << " ok, " << revolute
+  WARN("soak: " << frames << " frames (max_frame_records " << config.max_frame_records << "), " << estimates << " estimates (" << estimates_ok << " ok, " << revolute
                 << " revolute) in " << seconds << " s; peak library heap " << peak << " B, memory_required "
                 << memory_required << " B; allocations after create " << allocations_after_create
                 << "; newest-frame states thinned out " << states_thinned);

@@ -7,6 +7,7 @@
 
 #include <cstring>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "artseg/artseg.h"
@@ -55,34 +56,23 @@ void append(std::vector<unsigned char>& out, const T& value) {
   out.insert(out.end(), p, p + sizeof value);
 }
 
-std::vector<unsigned char> bytes_of(const artseg_result_t& r) {
+// The fields, byte for byte, one after the other.
+template <typename... Fields>
+std::vector<unsigned char> bytes_of_fields(const Fields&... fields) {
   std::vector<unsigned char> out;
-  append(out, r.type);
-  append(out, r.type_confidence);
-  append(out, r.axis_direction);
-  append(out, r.axis_point);
-  append(out, r.range);
-  append(out, r.residual_m);
-  append(out, r.iterations);
-  append(out, r.direction_uncertainty_deg);
-  append(out, r.point_uncertainty_m);
-  append(out, r.frames_used);
-  append(out, r.frames_used_index);
-  append(out, r.segmented_points);
+  (append(out, fields), ...);
   return out;
 }
 
+std::vector<unsigned char> bytes_of(const artseg_result_t& r) {
+  return bytes_of_fields(r.type, r.type_confidence, r.axis_direction, r.axis_point, r.range, r.residual_m,
+                         r.iterations, r.direction_uncertainty_deg, r.point_uncertainty_m, r.frames_used,
+                         r.frames_used_index, r.segmented_points);
+}
+
 std::vector<unsigned char> bytes_of(const artseg_track_fit_t& f) {
-  std::vector<unsigned char> out;
-  append(out, f.type);
-  append(out, f.type_confidence);
-  append(out, f.axis_direction);
-  append(out, f.axis_point);
-  append(out, f.radius_m);
-  append(out, f.swept_angle_rad);
-  append(out, f.inlier_count);
-  append(out, f.rms_residual_m);
-  return out;
+  return bytes_of_fields(f.type, f.type_confidence, f.axis_direction, f.axis_point, f.radius_m, f.swept_angle_rad,
+                         f.inlier_count, f.rms_residual_m);
 }
 
 // One whole run; no Catch2 macros here (they are not thread-safe): failures
@@ -122,6 +112,16 @@ Outcome run(const Inputs& in) {
   return out;
 }
 
+// run(first) and run(second) on two threads at once.
+std::pair<Outcome, Outcome> run_together(const Inputs& first, const Inputs& second) {
+  std::pair<Outcome, Outcome> out;
+  std::thread ta([&] { out.first = run(first); });
+  std::thread tb([&] { out.second = run(second); });
+  ta.join();
+  tb.join();
+  return out;
+}
+
 void check_same(const Outcome& alone, const Outcome& together) {
   CHECK(together.status == alone.status);
   CHECK(together.result_bytes == alone.result_bytes);
@@ -144,20 +144,12 @@ TEST_CASE("two estimators on two threads at once: bitwise the results of one at 
   REQUIRE(door_alone.fit_status == ARTSEG_OK);
 
   SECTION("the same inputs on both threads") {
-    Outcome a, b;
-    std::thread ta([&] { a = run(door); });
-    std::thread tb([&] { b = run(door); });
-    ta.join();
-    tb.join();
+    const auto [a, b] = run_together(door, door);
     check_same(door_alone, a);
     check_same(door_alone, b);
   }
   SECTION("different inputs on the two threads") {
-    Outcome a, b;
-    std::thread ta([&] { a = run(door); });
-    std::thread tb([&] { b = run(drawer); });
-    ta.join();
-    tb.join();
+    const auto [a, b] = run_together(door, drawer);
     check_same(door_alone, a);
     check_same(drawer_alone, b);
   }
