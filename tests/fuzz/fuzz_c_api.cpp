@@ -89,8 +89,12 @@ class Bytes {
 
 // Frames buffered by the estimator under test (max_frames is bounded to it).
 constexpr uint32_t kMaxFrames = 5;
-// Calls after create per input (each reads its own bytes; fewer when they run out).
+// Calls after create per input (each reads its own bytes; fewer when they run out),
+// and of those, estimates that run (an estimate takes ~100 ms here, the
+// other calls ~1-10 ms: an input of 30 estimates took 15 s and timed out;
+// later estimate calls are skipped).
 constexpr int kMaxCalls = 32;
+constexpr int kMaxEstimates = 4;
 // The default camera (the door is segmented at this size) and the largest one
 // that gets frames; larger ones only go through memory_required and create.
 constexpr int kWidth = 48, kHeight = 36;
@@ -366,6 +370,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   bool background = false;
   size_t pushed = 0;
   bool solved = false;
+  int estimates = 0;
   artseg_result_t result;
   for (int op = 0; op < kMaxCalls && !in.empty(); ++op) {
     const int step = in.state_step();
@@ -410,6 +415,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         break;
       }
       case 4:
+        if (++estimates > kMaxEstimates) break;
         status = artseg_estimate(e, &result);
         trace("estimate", status);
         check_result(status, result);
