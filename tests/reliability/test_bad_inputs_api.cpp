@@ -77,6 +77,13 @@ artseg_status estimate_with_spoiled_keypoints(const Stream& s, Spoil spoil) {
   return status;
 }
 
+// `camera` with one field changed.
+template <typename T>
+artseg_camera_t with(artseg_camera_t camera, T artseg_camera_t::*field, T value) {
+  camera.*field = value;
+  return camera;
+}
+
 std::string config_message(const artseg_config_t& config, artseg_status& status) {
   char message[256];
   status = artseg_config_validate(&config, message, sizeof message);
@@ -161,24 +168,12 @@ TEST_CASE("camera sizes: zero, beyond the limit, and a size whose bytes overflow
     CHECK(artseg_create(nullptr, &camera, nullptr, 0, &e) == ARTSEG_ERR_INVALID_ARGUMENT);
     CHECK(e == nullptr);
   };
-  SECTION("zero width") {
-    artseg_camera_t c = good;
-    c.width = 0;
-    refused(c);
-  }
-  SECTION("zero height") {
-    artseg_camera_t c = good;
-    c.height = 0;
-    refused(c);
-  }
+  SECTION("zero width") { refused(with(good, &artseg_camera_t::width, 0u)); }
+  SECTION("zero height") { refused(with(good, &artseg_camera_t::height, 0u)); }
   SECTION("a side beyond 16384 px, up to UINT32_MAX") {
     for (uint32_t side : {16385u, 1u << 20, 1u << 31, UINT32_MAX}) {
-      artseg_camera_t c = good;
-      c.width = side;
-      refused(c);
-      c = good;
-      c.height = side;
-      refused(c);
+      refused(with(good, &artseg_camera_t::width, side));
+      refused(with(good, &artseg_camera_t::height, side));
     }
   }
   SECTION("16384 x 16384: the byte count does not fit a 32-bit size_t") {
@@ -210,24 +205,15 @@ TEST_CASE("camera sizes: zero, beyond the limit, and a size whose bytes overflow
     const double spoiled[] = {kNan, kInf, -kInf, 0.0, -1.0};
     for (double v : spoiled) {
       INFO("value " << v);
-      artseg_camera_t c = good;
-      c.fx = v;
-      refused(c);
-      c = good;
-      c.fy = v;
-      refused(c);
-      c = good;
-      c.depth_unit_m = v;  // the depth's scale: NaN, infinite, zero or negative depth
-      refused(c);
+      refused(with(good, &artseg_camera_t::fx, v));
+      refused(with(good, &artseg_camera_t::fy, v));
+      // The depth's scale: NaN, infinite, zero or negative depth.
+      refused(with(good, &artseg_camera_t::depth_unit_m, v));
       if (!std::isfinite(v)) {
-        c = good;
-        c.cx = v;
-        refused(c);
-        c = good;
-        c.cy = v;
-        refused(c);
+        refused(with(good, &artseg_camera_t::cx, v));
+        refused(with(good, &artseg_camera_t::cy, v));
         for (int k = 0; k < 5; ++k) {
-          c = good;
+          artseg_camera_t c = good;
           c.distortion[k] = v;
           refused(c);
         }
@@ -236,6 +222,51 @@ TEST_CASE("camera sizes: zero, beyond the limit, and a size whose bytes overflow
     artseg_camera_t c = good;
     c.depth_unit_m = 1.0;  // a metre per count: no depth sensor works like that
     refused(c);
+  }
+  SECTION("finite but absurd distortion, centre or focal length: create refuses it (no NaN rays)") {
+    // Found by fuzz_c_api (corpus/fuzz_c_api/crash_divergent_distortion):
+    // p1 = -1e300 passed the finite check, the undistortion diverged and the
+    // NaN rays reached a float-to-integer conversion (UB) in the voxeliser.
+    for (int k = 0; k < 5; ++k) {
+      for (double v : {-1e300, 1e300, -1e3, 50.0}) {
+        INFO("distortion[" << k << "] = " << v);
+        artseg_camera_t c = good;
+        c.distortion[k] = v;
+        CHECK(artseg_memory_required(nullptr, &c) > 0);  // the cheap checks pass
+        CHECK(artseg_create(nullptr, &c, nullptr, 0, &e) == ARTSEG_ERR_INVALID_ARGUMENT);
+        CHECK(e == nullptr);
+        // A caller buffer too small is still reported first.
+        unsigned char small[64];
+        CHECK(artseg_create(nullptr, &c, small, sizeof small, &e) == ARTSEG_ERR_BUFFER_TOO_SMALL);
+      }
+    }
+    // Found by fuzz_c_api (corpus/fuzz_c_api/crash_huge_centre): a finite
+    // centre or focal length that puts a ray beyond 89.4 degrees off the
+    // axis (infinite as a float) is refused too.
+    const auto rays_refused = [&](const artseg_camera_t& c) {
+      CHECK(artseg_memory_required(nullptr, &c) > 0);
+      CHECK(artseg_create(nullptr, &c, nullptr, 0, &e) == ARTSEG_ERR_INVALID_ARGUMENT);
+      CHECK(e == nullptr);
+    };
+    artseg_camera_t c = good;
+    c.cy = 1e300;
+    rays_refused(c);
+    c = good;
+    c.cx = -1e300;
+    rays_refused(c);
+    c = good;
+    c.fx = 1e-310;  // positive, but every off-centre ray is infinite
+    rays_refused(c);
+    c = good;
+    c.fy = 1e-3;  // a ray 1e5 off the axis at the image edge
+    rays_refused(c);
+    // A depth camera's mild distortion (Kinect v2-like) is undone everywhere.
+    c = good;
+    c.distortion[0] = 0.09;
+    c.distortion[1] = -0.27;
+    c.distortion[4] = 0.09;
+    REQUIRE(artseg_create(nullptr, &c, nullptr, 0, &e) == ARTSEG_OK);
+    artseg_destroy(e);
   }
 }
 
@@ -534,7 +565,9 @@ const Spoil kSpoils[] = {
     ARTSEG_SPOIL(max_frame_records, 15u),
     ARTSEG_SPOIL(max_frame_records, UINT32_MAX),
     ARTSEG_SPOIL(cloud_voxel_m, 0.0),
+    ARTSEG_SPOIL(cloud_voxel_m, 1e-300),  // below 1 mm (0 as a float: infinite voxel keys)
     ARTSEG_SPOIL(query_voxel_m, kNan),
+    ARTSEG_SPOIL(query_voxel_m, 0.0009),
     ARTSEG_SPOIL(roi_radius_m, -1.0),
     ARTSEG_SPOIL(min_depth_m, 0.0),
     ARTSEG_SPOIL(min_depth_m, 5.0),  // above max_depth_m
