@@ -90,7 +90,7 @@ extern "C" artseg_status artseg_create(const artseg_config_t* config, const arts
     // Finite but absurd intrinsics (a distortion that cannot be undone, a
     // centre at 1e300) would give NaN or infinite rays (found by fuzz_c_api:
     // corpus/fuzz_c_api/crash_divergent_distortion, crash_huge_centre).
-    if (!to_camera(*camera).rays_well_defined()) return ARTSEG_ERR_INVALID_ARGUMENT;
+    if (!artseg::api::to_camera(*camera).rays_well_defined()) return ARTSEG_ERR_INVALID_ARGUMENT;
     unsigned char* owned = nullptr;
     if (buffer == nullptr) {
       owned = new (std::nothrow) unsigned char[needed];
