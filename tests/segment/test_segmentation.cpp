@@ -1,11 +1,14 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 #include <vector>
 
 #include "segment/candidates.hpp"
 #include "segment/clustering.hpp"
 #include "support/cloud_builder.hpp"
+#include "support/random.hpp"
 
 using artseg::Span;
 using artseg::Vec3;
@@ -167,6 +170,92 @@ TEST_CASE("candidates: a frame votes only where it saw the moved point") {
   CHECK(run(5000, true).first == 0);
   // No depth measured anywhere: nothing seen.
   CHECK(run(0, false).first == 0);
+}
+
+namespace {
+
+// The paper's candidate rule written plainly (ALGORITHM.md stage 5), with a
+// brute-force nearest neighbour within search_radius_m: the oracle of the
+// pruned search in find_candidates.
+std::vector<uint8_t> candidates_oracle(const Frames& frames, const JointEstimate& estimate,
+                                       const CandidateSettings& settings, double min_motion) {
+  const artseg::cloud::FrameCloud& reference = *frames.views[0];
+  std::vector<uint8_t> flags(reference.count, 0);
+  const double search2 = settings.search_radius_m * settings.search_radius_m;
+  for (size_t k = 0; k < reference.count; ++k) {
+    const Eigen::Vector3d n = reference.normals[k].cast<double>();
+    if (n.squaredNorm() < 0.5) continue;
+    const Eigen::Vector3d p = reference.positions_m[k].cast<double>();
+    std::vector<double> values;
+    for (int f = 1; f < estimate.frame_count; ++f) {
+      if (!(std::abs(estimate.states_m_or_rad[static_cast<size_t>(f)]) > min_motion)) continue;
+      const auto motion = estimate.motion_b_from_a(0, f);
+      const Eigen::Vector3d moved = motion.apply(p);
+      const Eigen::Vector3d moved_n = motion.rotation * n;
+      if (moved.normalized().dot(moved_n) > settings.grazing_dot) continue;
+      const artseg::cloud::FrameCloud& target = *frames.views[static_cast<size_t>(f)];
+      double best = search2;
+      size_t best_index = target.count;
+      for (size_t j = 0; j < target.count; ++j) {
+        const double d2 = (target.positions_m[j].cast<double>() - moved).squaredNorm();
+        if (d2 < best) {
+          best = d2;
+          best_index = j;
+        }
+      }
+      double value = search2;
+      if (best_index < target.count) {
+        if (target.labels[best_index] != artseg::cloud::PixelLabel::kDynamic) continue;
+        value = best;
+        if (target.normals[best_index].cast<double>().dot(moved_n) <= settings.normal_agree_dot) {
+          value += settings.normal_penalty_m2;
+        }
+      }
+      values.push_back(value);
+    }
+    if (static_cast<int>(values.size()) < settings.min_frames) continue;
+    std::sort(values.begin(), values.end());
+    flags[k] = values[values.size() / 2] < settings.tau_m * settings.tau_m ? 1 : 0;
+  }
+  return flags;
+}
+
+}  // namespace
+
+TEST_CASE("candidates: the pruned search marks exactly the points the plain rule marks") {
+  // Wrong estimates (a tilted pull, states off by up to 4 cm) and both passes'
+  // tau put many points near the median's threshold, where the short search
+  // leaves frames unresolved.
+  const DrawerPull pull;
+  const Span<const artseg::cloud::FrameCloud* const> clouds(pull.frames.views.data(), pull.frames.views.size());
+  std::mt19937_64 rng(20261214);
+  const auto uni = [](std::mt19937_64& r, double lo, double hi) { return artseg::test::random_uniform(r, lo, hi); };
+  size_t marked_total = 0, disagreements = 0, compared = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    JointEstimate estimate = pull.estimate;
+    const Vec3 tilt(uni(rng, -0.15, 0.15), uni(rng, -0.15, 0.15), 0.0);
+    estimate.joint = Joint::prismatic((Vec3(0, 0, -1) + tilt).normalized());
+    for (size_t k = 1; k < pull.states.size(); ++k) {
+      estimate.states_m_or_rad[k] = pull.states[k] + uni(rng, -0.04, 0.04);
+    }
+    CandidateSettings settings;
+    settings.tau_m = trial % 2 == 0 ? 0.05 : 0.03;
+    const std::vector<uint8_t> expected = candidates_oracle(pull.frames, estimate, settings, 0.01);
+    std::vector<uint8_t> flags(pull.scene.size());
+    const size_t count =
+        find_candidates(clouds, estimate, settings, 0.01, Span<uint8_t>(flags.data(), flags.size()));
+    size_t expected_count = 0;
+    for (size_t k = 0; k < flags.size(); ++k) {
+      expected_count += expected[k];
+      disagreements += flags[k] != expected[k] ? 1u : 0u;
+    }
+    ++compared;
+    CHECK(count == expected_count);
+    marked_total += count;
+  }
+  CHECK(compared == 12);
+  CHECK(disagreements == 0);
+  CHECK(marked_total > 0);  // the comparison saw candidates, not only empty sets
 }
 
 TEST_CASE("clusters attached to the hand survive; the floor and small specks do not") {
