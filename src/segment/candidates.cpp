@@ -10,26 +10,14 @@ namespace {
 // True when frame f of `visibility` saw the place of camera-frame point p.
 bool in_view(const Visibility& visibility, size_t f, const Eigen::Vector3f& p, float tau_m) {
   if (visibility.camera == nullptr || f >= visibility.images.size()) return true;
-  if (!(p.z() > 0.0f)) return false;
-  const Eigen::Vector2d px = visibility.camera->project(p.cast<double>());
   const FrameImage& image = visibility.images[f];
-  const double u = std::floor(px.x() + 0.5), v = std::floor(px.y() + 0.5);
-  if (!(u >= 0.0 && v >= 0.0 && u < image.depth.width && v < image.depth.height)) return false;
-  const int ui = static_cast<int>(u), vi = static_cast<int>(v);
-  const size_t k = static_cast<size_t>(vi) * static_cast<size_t>(image.depth.width) + static_cast<size_t>(ui);
-  if (!image.person_bits.empty() && ((image.person_bits[k / 8] >> (k % 8)) & 1u) != 0) return false;
-  const uint16_t counts = image.depth.at(ui, vi);
+  ImagePixel pixel;
+  if (!pixel_of(*visibility.camera, image, p, pixel) || image.person_at(pixel.index)) return false;
+  const uint16_t counts = image.depth.at(pixel.u, pixel.v);
   if (counts == 0) return false;
   const double depth_m = counts * image.depth.unit_m;
   return depth_m >= static_cast<double>(p.z()) - static_cast<double>(tau_m);
 }
-
-// The motions from the reference into each used frame, and which frames vote.
-struct FrameMotions {
-  std::array<Eigen::Matrix3f, align::kMaxAlignFrames> rotation;
-  std::array<Eigen::Vector3f, align::kMaxAlignFrames> translation;
-  std::array<bool, align::kMaxAlignFrames> votes{};
-};
 
 // What one frame says of a reference point.
 enum class Vote : uint8_t {
@@ -59,13 +47,11 @@ size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align:
                        const Visibility& visibility) {
   const cloud::FrameCloud& reference = *frames[0];
   const int frame_count = std::min(static_cast<int>(frames.size()), align::kMaxAlignFrames);
-  FrameMotions motions;
+  const FrameMotions motions(estimate, frame_count);
+  std::array<bool, align::kMaxAlignFrames> votes{};
   for (int f = 1; f < frame_count; ++f) {
     const auto fi = static_cast<size_t>(f);
-    const auto motion = estimate.motion_b_from_a(0, f);
-    motions.rotation[fi] = motion.rotation.cast<float>();
-    motions.translation[fi] = motion.translation.cast<float>();
-    motions.votes[fi] = frames[fi] != nullptr && std::abs(estimate.states_m_or_rad[fi]) > min_motion;
+    votes[fi] = frames[fi] != nullptr && std::abs(estimate.states_m_or_rad[fi]) > min_motion;
   }
   const auto search = static_cast<float>(settings.search_radius_m);
   const auto tau = static_cast<float>(settings.tau_m);
@@ -107,8 +93,8 @@ size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align:
     std::array<uint8_t, align::kMaxAlignFrames> unknown_frames{};
     for (int f = 1; f < frame_count; ++f) {
       const auto fi = static_cast<size_t>(f);
-      if (!motions.votes[fi]) continue;
-      const Eigen::Vector3f moved = motions.rotation[fi] * p + motions.translation[fi];
+      if (!votes[fi]) continue;
+      const Eigen::Vector3f moved = motions.moved(fi, p);
       const Eigen::Vector3f moved_normal = motions.rotation[fi] * normal;
       if (moved.normalized().dot(moved_normal) > static_cast<float>(settings.grazing_dot)) continue;
       if (!in_view(visibility, fi, moved, tau)) continue;
@@ -132,7 +118,7 @@ size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align:
     if (!candidate && most >= min_frames && fewest / 2 < small) {
       for (size_t u = 0; u < unknown; ++u) {
         const size_t fi = unknown_frames[u];
-        const Eigen::Vector3f moved = motions.rotation[fi] * p + motions.translation[fi];
+        const Eigen::Vector3f moved = motions.moved(fi, p);
         const Eigen::Vector3f moved_normal = motions.rotation[fi] * normal;
         // Nothing lies within tau: any value is large.
         if (vote(fi, moved, moved_normal, search, true) != Vote::kNone) ++large;

@@ -7,8 +7,7 @@
 
 #include "align/joint_estimate.hpp"
 #include "cloud/frame_cloud.hpp"
-#include "cloud/image_view.hpp"
-#include "geometry/camera.hpp"
+#include "segment/visibility.hpp"
 #include "util/span.hpp"
 
 namespace artseg::segment {
@@ -22,21 +21,10 @@ struct CandidateSettings {
   double search_radius_m = 0.5;     // farther neighbours count as this far
 };
 
-// What a used frame saw, for the visibility test: its depth image and its
-// person mask (one bit per pixel, row-major, v * width + u; empty = none).
-struct FrameImage {
-  cloud::DepthView depth;
-  Span<const uint8_t> person_bits;
-};
-
-// With a camera and one image per frame (images[0] unused), a frame votes on
+// The visibility test: with a camera and the frames' images, a frame votes on
 // a point only where the moved point is in view: inside the image, not under
 // the person, with a measured depth no nearer than the point by more than tau
 // (else something stands in front of it). Without them every frame votes.
-struct Visibility {
-  const geometry::PinholeCamera* camera = nullptr;
-  Span<const FrameImage> images;
-};
 
 // frames[0] is the reference (the background cloud, state 0); candidates are
 // marked among its points. Frames whose state is within min_motion of 0 do

@@ -16,15 +16,10 @@ enum class Seen { kNoVote, kStayed, kVacated };
 // What frame image `image` saw at the pixel of reference point p (camera frame).
 Seen seen_at(const geometry::PinholeCamera& camera, const FrameImage& image, const Eigen::Vector3f& p,
              const cloud::LabelSettings& labels, int search_px) {
-  if (!(p.z() > 0.0f)) return Seen::kNoVote;
-  const Eigen::Vector2d px = camera.project(p.cast<double>());
-  const double uf = std::floor(px.x() + 0.5), vf = std::floor(px.y() + 0.5);
-  if (!(uf >= 0.0 && vf >= 0.0 && uf < image.depth.width && vf < image.depth.height)) return Seen::kNoVote;
-  const int u = static_cast<int>(uf), v = static_cast<int>(vf);
-  const size_t centre = static_cast<size_t>(v) * static_cast<size_t>(image.depth.width) + static_cast<size_t>(u);
-  if (!image.person_bits.empty() && ((image.person_bits[centre / 8] >> (centre % 8)) & 1u) != 0) {
-    return Seen::kNoVote;  // the person stands there
-  }
+  ImagePixel pixel;
+  if (!pixel_of(camera, image, p, pixel)) return Seen::kNoVote;
+  if (image.person_at(pixel.index)) return Seen::kNoVote;  // the person stands there
+  const int u = pixel.u, v = pixel.v;
   const double z_m = static_cast<double>(p.z());
   const double threshold_m =
       cloud::static_threshold_m(z_m, labels.static_min_threshold_m, labels.static_sigma_factor);
@@ -51,14 +46,10 @@ size_t grow_over_vacated(const cloud::FrameCloud& reference, const align::JointE
   const size_t n = reference.count;
   if (!settings.enabled || visibility.camera == nullptr || n == 0) return 0;
   const int frame_count = std::min<int>(estimate.frame_count, static_cast<int>(visibility.images.size()));
-  std::array<Eigen::Matrix3f, align::kMaxAlignFrames> rotation;
-  std::array<Eigen::Vector3f, align::kMaxAlignFrames> translation;
+  const FrameMotions motions(estimate, frame_count);
   std::array<bool, align::kMaxAlignFrames> judges{};
   for (int f = 1; f < frame_count && f < align::kMaxAlignFrames; ++f) {
     const auto fi = static_cast<size_t>(f);
-    const auto motion = estimate.motion_b_from_a(0, f);
-    rotation[fi] = motion.rotation.cast<float>();
-    translation[fi] = motion.translation.cast<float>();
     judges[fi] = visibility.images[fi].depth.counts != nullptr &&
                  std::abs(estimate.states_m_or_rad[fi]) > min_motion;
   }
@@ -69,7 +60,7 @@ size_t grow_over_vacated(const cloud::FrameCloud& reference, const align::JointE
     for (int f = 1; f < frame_count; ++f) {
       const auto fi = static_cast<size_t>(f);
       if (!judges[fi]) continue;
-      if ((rotation[fi] * p + translation[fi] - p).squaredNorm() < min_shift2) continue;
+      if ((motions.moved(fi, p) - p).squaredNorm() < min_shift2) continue;
       const Seen seen = seen_at(*visibility.camera, visibility.images[fi], p, labels, settings.search_px);
       if (seen == Seen::kVacated) ++vacated;
       if (seen == Seen::kStayed) ++stayed;
