@@ -7,6 +7,7 @@
 #include "refine/refine.hpp"
 #include "segment/candidates.hpp"
 #include "segment/clustering.hpp"
+#include "segment/hidden_growth.hpp"
 #include "segment/vacated_growth.hpp"
 #include "track/hand_track.hpp"
 
@@ -21,6 +22,7 @@ struct EstimatorSettings {
   segment::CandidateSettings candidates;        // tau of the later passes
   segment::ClusterSettings clusters;
   segment::GrowSettings grow;  // after the last pass, for the masks
+  segment::HiddenGrowSettings hidden_growth;  // each frame's mask over the faces the reference never saw
   refine::RefineSettings refine;
   int refine_rounds = 2;
   int max_frames = 15;

@@ -1,0 +1,84 @@
+#include "segment/hidden_growth.hpp"
+
+#include <cmath>
+
+#include "cloud/depth_noise.hpp"
+
+namespace artseg::segment {
+namespace {
+
+// Mask values while growing: kChecked marks a pixel found not to qualify (it
+// is cleared to 0 at the end), so each pixel is judged at most once.
+constexpr uint8_t kPart = 255;
+constexpr uint8_t kChecked = 1;
+
+}  // namespace
+
+size_t grow_mask_over_hidden(const cloud::DepthView& depth, Span<const cloud::PixelLabel> labels,
+                             const cloud::RayTable& rays, const cloud::LabelSettings& range,
+                             const geometry::PinholeCamera& camera, const cloud::DepthView& reference_depth,
+                             const geometry::RigidMotion& T_ref_frame, const HiddenGrowSettings& settings,
+                             Span<uint8_t> mask) {
+  if (!settings.enabled || depth.width <= 0 || depth.height <= 0) return 0;
+  const Eigen::Matrix3f rotation = T_ref_frame.rotation.cast<float>();
+  const Eigen::Vector3f translation = T_ref_frame.translation.cast<float>();
+  const auto width = static_cast<size_t>(depth.width);
+  const auto continuity = static_cast<float>(settings.continuity_factor);
+
+  const auto depth_at = [&](int u, int v) { return cloud::depth_or_zero_m(depth.at(u, v), depth.unit_m, range); };
+  // Whether the pixel, of depth z_m, is a hidden face of the part.
+  const auto qualifies = [&](size_t pixel, float z_m) {
+    if (labels[pixel] != cloud::PixelLabel::kDynamic) return false;
+    const Eigen::Vector3f x_ref = rotation * rays.point(pixel, z_m) + translation;
+    if (!(x_ref.z() > 0.0f)) return false;
+    const Eigen::Vector2d px = camera.project(x_ref.cast<double>());
+    const double ur = std::floor(px.x() + 0.5), vr = std::floor(px.y() + 0.5);
+    if (!(ur >= 0.0 && vr >= 0.0 && ur < reference_depth.width && vr < reference_depth.height)) return false;
+    const float seen_m =
+        cloud::depth_or_zero_m(reference_depth.at(static_cast<int>(ur), static_cast<int>(vr)), reference_depth.unit_m, range);
+    if (seen_m <= 0.0f) return false;
+    const double z_ref = static_cast<double>(x_ref.z());
+    const double threshold_m = cloud::static_threshold_m(z_ref, range.static_min_threshold_m, range.static_sigma_factor);
+    // Behind what the reference saw, or on it (where a face leaves the part's
+    // seen surface, at its edge): not in front of it.
+    return z_ref >= static_cast<double>(seen_m) - threshold_m;
+  };
+  // Takes (u, v) when it is continuous with a part neighbour and qualifies.
+  const auto try_take = [&](int u, int v, int nu, int nv) {
+    const size_t pixel = static_cast<size_t>(v) * width + static_cast<size_t>(u);
+    if (mask[pixel] != 0 || !depth.contains(nu, nv)) return false;
+    const size_t neighbour = static_cast<size_t>(nv) * width + static_cast<size_t>(nu);
+    if (mask[neighbour] != kPart) return false;
+    const float z = depth_at(u, v);
+    const float z_neighbour = depth_at(nu, nv);
+    if (z <= 0.0f || z_neighbour <= 0.0f || std::abs(z - z_neighbour) > continuity * z) return false;
+    mask[pixel] = qualifies(pixel, z) ? kPart : kChecked;
+    return mask[pixel] == kPart;
+  };
+
+  size_t added = 0;
+  for (int sweep = 0; sweep < settings.max_sweeps; ++sweep) {
+    size_t added_now = 0;
+    if (sweep % 2 == 0) {
+      for (int v = 0; v < depth.height; ++v) {
+        for (int u = 0; u < depth.width; ++u) {
+          if (try_take(u, v, u - 1, v) || try_take(u, v, u, v - 1)) ++added_now;
+        }
+      }
+    } else {
+      for (int v = depth.height - 1; v >= 0; --v) {
+        for (int u = depth.width - 1; u >= 0; --u) {
+          if (try_take(u, v, u + 1, v) || try_take(u, v, u, v + 1)) ++added_now;
+        }
+      }
+    }
+    added += added_now;
+    if (added_now == 0 && sweep > 0) break;
+  }
+  for (size_t k = 0; k < width * static_cast<size_t>(depth.height); ++k) {
+    if (mask[k] == kChecked) mask[k] = 0;
+  }
+  return added;
+}
+
+}  // namespace artseg::segment
