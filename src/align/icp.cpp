@@ -57,12 +57,18 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
 IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
                        const IcpSchedule& schedule, Span<Correspondence> pair_buffer) {
   IcpReport report;
+  continue_alignment(frames, estimate, schedule, pair_buffer, 0, schedule.outer_iterations, report);
+  return report;
+}
+
+void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, const IcpSchedule& schedule,
+                        Span<Correspondence> pair_buffer, int first, int end, IcpReport& report) {
   const solve::RobustLoss losses[2] = {solve::RobustLoss::cauchy(schedule.loss_scale_m),
                                        solve::RobustLoss::cauchy(schedule.loss_scale_m)};
   solve::LmOptions options;
   options.termination.max_iterations = schedule.lm_iterations;
   options.termination.relative_cost_tolerance = 1e-9;
-  for (int iteration = 0; iteration < schedule.outer_iterations; ++iteration) {
+  for (int iteration = first; iteration < end && !report.ran_out_of_pairs; ++iteration) {
     const bool all_pairs = iteration >= schedule.local_iterations;
     bool truncated = false;
     const size_t count = associate(frames, estimate, all_pairs, gate_at(schedule, iteration),
@@ -71,14 +77,16 @@ IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
     report.pairs_truncated = report.pairs_truncated || truncated;
     report.pair_count = count;
     ++report.outer_iterations;
-    if (count == 0) break;
+    if (count == 0) {
+      report.ran_out_of_pairs = true;
+      break;
+    }
     const AlignmentProblem problem(Span<const Correspondence>(pair_buffer.data(), count), losses,
                                    estimate.frame_count, estimate.joint.type);
     report.last = solve::solve_levenberg_marquardt(problem, estimate, options);
     report.lm_iterations += report.last.iterations;
     report.final_cost = report.last.final_cost;
   }
-  return report;
 }
 
 }  // namespace artseg::align

@@ -40,6 +40,7 @@ struct IcpReport {
   bool pairs_truncated = false;  // the pair buffer filled up in some iteration
   double final_cost = 0.0;
   solve::LmResult last;        // the last LM run (normal matrix for uncertainty)
+  bool ran_out_of_pairs = false;  // an outer iteration found no pairs: the schedule ended there
 };
 
 // Eq. 6: the weight of a point at distance d from the detected hand.
@@ -64,5 +65,11 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
 // Runs the schedule from the estimate in place. pair_buffer bounds the pairs.
 IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
                        const IcpSchedule& schedule, Span<Correspondence> pair_buffer);
+
+// Runs outer iterations [first, end) of the schedule, continuing `report`
+// (nothing once it ran out of pairs). Running [0, k) then [k, n) gives what
+// align_frames gives for n iterations.
+void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, const IcpSchedule& schedule,
+                        Span<Correspondence> pair_buffer, int first, int end, IcpReport& report);
 
 }  // namespace artseg::align

@@ -395,7 +395,14 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   stage_start = clock_.now();
   const Span<const align::AlignFrame> frame_span(frames.data(), static_cast<size_t>(frame_count));
   align::JointEstimate joint = initial_estimate(track.joint, fit_states_.data());
-  align::IcpReport report = align::align_frames(frame_span, joint, settings_.icp, pairs_);
+  // An ambiguous type is decided once both joints are through the schedule's
+  // local iterations (pairs with the reference and adjacent frames); only the
+  // winner goes on to the all-pairs iterations, which cost the most.
+  const int outer = settings_.icp.outer_iterations;
+  const int decide_at =
+      settings_.icp.local_iterations > 0 ? std::min(settings_.icp.local_iterations, outer) : outer;
+  align::IcpReport report;
+  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, 0, decide_at, report);
   result.type_confidence = track.type_confidence;
   geometry::Joint other;
   if (track.type_confidence <= settings_.type_depth_check_max_confidence &&
@@ -403,7 +410,8 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     // fit_states_ is free scratch now: reuse it for the other joint's states.
     fit::initial_states(fit_points_.data(), n_hand, other, fit_states_.data());
     align::JointEstimate other_joint = initial_estimate(other, fit_states_.data());
-    const align::IcpReport other_report = align::align_frames(frame_span, other_joint, settings_.icp, pairs_);
+    align::IcpReport other_report;
+    align::continue_alignment(frame_span, other_joint, settings_.icp, pairs_, 0, decide_at, other_report);
     const auto mean_cost = [](const align::IcpReport& r) {
       return r.pair_count > 0 ? r.final_cost / static_cast<double>(r.pair_count) : 1e300;
     };
@@ -430,6 +438,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
       result.type_confidence = 0.5 + 0.5 * (1.0 - track.type_confidence);  // overruled
     }
   }
+  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, decide_at, outer, report);
   result.iterations += static_cast<uint32_t>(report.lm_iterations);
   result.timing.alignment_ms = elapsed_ms(clock_, stage_start);
   if (report.pair_count == 0) return ARTSEG_ERR_NOT_CONVERGED;

@@ -200,3 +200,39 @@ TEST_CASE("ICP recovers a revolute joint (door) from a perturbed start") {
     CHECK(sign * estimate.states_m_or_rad[k] == Approx(states[k]).margin(0.01));
   }
 }
+
+TEST_CASE("the schedule run in two parts gives what it gives in one, bit for bit") {
+  const Scene scene = door_scene();
+  const Joint truth = Joint::revolute(Vec3(0.0, -1.0, 0.0), Vec3(-0.3, 0.0, 2.0));
+  const std::vector<double> states = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5};
+  Frames frames = make_frames(scene, truth, states);
+  const Span<const AlignFrame> views(frames.views.data(), frames.views.size());
+  const Vec3 tilted = Eigen::AngleAxisd(5.0 * M_PI / 180.0, Vec3::UnitZ()) * truth.direction;
+  const JointEstimate start = start_from(Joint::revolute(tilted, truth.point + Vec3(0.04, 0, 0.03)), states);
+  std::vector<Correspondence> buffer(200000);
+  const Span<Correspondence> pairs(buffer.data(), buffer.size());
+  JointEstimate whole = start;
+  const IcpReport one = align_frames(views, whole, IcpSchedule{}, pairs);
+  for (int split : {0, 3, 7, 10}) {
+    JointEstimate parts = start;
+    IcpReport two;
+    continue_alignment(views, parts, IcpSchedule{}, pairs, 0, split, two);
+    CHECK(two.outer_iterations == split);
+    continue_alignment(views, parts, IcpSchedule{}, pairs, split, IcpSchedule{}.outer_iterations, two);
+    INFO("split after " << split);
+    CHECK(two.outer_iterations == one.outer_iterations);
+    CHECK(two.lm_iterations == one.lm_iterations);
+    CHECK(two.pair_count == one.pair_count);
+    CHECK(two.final_cost == one.final_cost);
+    CHECK(parts.joint.direction == whole.joint.direction);
+    CHECK(parts.joint.point == whole.joint.point);
+    for (size_t k = 0; k < states.size(); ++k) CHECK(parts.states_m_or_rad[k] == whole.states_m_or_rad[k]);
+  }
+  // Once an iteration finds no pairs the schedule has ended: later parts do nothing.
+  JointEstimate lost = start;
+  IcpReport none;
+  none.ran_out_of_pairs = true;
+  continue_alignment(views, lost, IcpSchedule{}, pairs, 3, 10, none);
+  CHECK(none.outer_iterations == 0);
+  CHECK(lost.joint.point == start.joint.point);
+}
