@@ -227,9 +227,10 @@ typedef struct artseg_config_t {
   uint32_t refine_max_points;
   double hand_loss_scale_m;
   /* Up to this type confidence of the hand-track fit, the depth alignment
-   * checks the type by fitting both (revolute wins only with a radius within
-   * the revolute limits and a mean cost below type_revolute_cost_ratio times
-   * the prismatic one). Default 0.999: a near-certain hand track keeps its
+   * checks the type by fitting both through the ICP's icp_local_iterations
+   * (revolute wins only with a radius within the revolute limits and a mean
+   * cost below type_revolute_cost_ratio times the prismatic one there); the
+   * winner alone goes on to the all-pairs iterations. Default 0.999: a near-certain hand track keeps its
    * type. On 1,800 held-out simulated tracks no wrong type reached a
    * confidence of 0.99, while the mean alignment cost can tie: it counts only
    * the pairs within the gate, so a hypothesis that explains the static scene
