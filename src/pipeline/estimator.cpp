@@ -127,8 +127,9 @@ void Estimator::layout(Arena& arena) {
   fit_record_ = arena.allocate<size_t>(settings_.max_frame_records);
   const size_t frames = static_cast<size_t>(settings_.max_frames);
   const size_t alignment_pairs = frames * frames * settings_.max_queries_per_frame;
+  // A revolute refinement gives each point two pairs per frame (refine.hpp).
   const size_t refine_pairs =
-      frames * (static_cast<size_t>(settings_.config.refine_max_points) + track::kHandKeypoints);
+      frames * (2 * static_cast<size_t>(settings_.config.refine_max_points) + track::kHandKeypoints);
   pairs_ = arena.allocate<align::Correspondence>(std::max(alignment_pairs, refine_pairs));
   part_flags_ = arena.allocate<uint8_t>(background_capacity);
   refine_flags_ = arena.allocate<uint8_t>(background_capacity);
@@ -460,10 +461,15 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     for (size_t k = 0; k < n; ++k) {
       refine_flags_[k] = (part_flags_[k] != 0 && (seen++ % std::max<size_t>(stride, 1)) == 0) ? 1 : 0;
     }
+    // What each frame measured: the revolute refinement checks and pairs with it.
+    std::array<segment::FrameImage, align::kMaxAlignFrames> images{};
+    frame_images(joint, Span<segment::FrameImage>(images.data(), images.size()));
+    const segment::Visibility views{&camera_,
+                                    Span<const segment::FrameImage>(images.data(), static_cast<size_t>(frame_count))};
     const align::IcpReport refined = refine::refine_joint(
         cloud_span, Span<const uint8_t>(refine_flags_.data(), n),
         Span<const refine::FrameHand>(hands.data(), static_cast<size_t>(frame_count)), settings_.refine, joint,
-        pairs_);
+        pairs_, views);
     result.iterations += static_cast<uint32_t>(refined.lm_iterations);
     if (refined.pair_count > 0) {
       last_lm = refined.last;

@@ -2,45 +2,99 @@
 
 #include "align/alignment_problem.hpp"
 
+#include <cmath>
+
 namespace artseg::refine {
 namespace {
 
-// The geometric pairs of Eq. 8: segmented reference point -> each frame.
+// The surface frame f measured at the pixel of camera-frame point p: false
+// outside the image, under the person or where the pixel has no depth.
+bool measured_at(const segment::Visibility& views, size_t f, const Eigen::Vector3f& p, Eigen::Vector3f& measured) {
+  if (!(p.z() > 0.0f)) return false;
+  const Eigen::Vector2d px = views.camera->project(p.cast<double>());
+  const segment::FrameImage& image = views.images[f];
+  const double u = std::floor(px.x() + 0.5), v = std::floor(px.y() + 0.5);
+  if (!(u >= 0.0 && v >= 0.0 && u < image.depth.width && v < image.depth.height)) return false;
+  const int ui = static_cast<int>(u), vi = static_cast<int>(v);
+  const size_t k = static_cast<size_t>(vi) * static_cast<size_t>(image.depth.width) + static_cast<size_t>(ui);
+  if (!image.person_bits.empty() && ((image.person_bits[k / 8] >> (k % 8)) & 1u) != 0) return false;
+  const uint16_t counts = image.depth.at(ui, vi);
+  if (counts == 0) return false;
+  measured = views.camera->back_project(u, v, counts * image.depth.unit_m).cast<float>();
+  return true;
+}
+
+struct PairSink {
+  Span<align::Correspondence> out;
+  size_t count = 0;
+  bool* truncated = nullptr;
+  // false when full
+  bool add(const Eigen::Vector3f& p, const Eigen::Vector3f& q, const Eigen::Vector3f& normal, float weight,
+           size_t frame) {
+    if (count == out.size()) {
+      *truncated = true;
+      return false;
+    }
+    align::Correspondence& c = out[count++];
+    c.p_a_m = p;
+    c.q_b_m = q;
+    c.normal_b = normal;
+    c.weight = weight;
+    c.frame_a = 0;
+    c.frame_b = static_cast<uint8_t>(frame);
+    c.loss_group = 0;
+    return true;
+  }
+};
+
+// The geometric pairs of Eq. 8: segmented reference point -> each frame
+// (with views and a revolute joint: checked, and with its projective pair; see refine.hpp).
 size_t geometric_pairs(Span<const cloud::FrameCloud* const> frames, Span<const uint8_t> part_flags,
-                       const align::JointEstimate& estimate, double gate_m, bool point_to_plane,
-                       Span<align::Correspondence> out, bool* truncated) {
+                       const align::JointEstimate& estimate, double gate_m, const RefineSettings& settings,
+                       const segment::Visibility& views, Span<align::Correspondence> out, bool* truncated) {
   const cloud::FrameCloud& reference = *frames[0];
   size_t segmented = 0;
   for (size_t k = 0; k < reference.count; ++k) segmented += part_flags[k] != 0 ? 1u : 0u;
   if (segmented == 0) return 0;
   const float weight = 1.0f / static_cast<float>(segmented);  // the 1/n of Eq. 10
-  size_t count = 0;
+  const bool checked = views.camera != nullptr && estimate.joint.type == geometry::JointType::kRevolute;
+  const auto gate = static_cast<float>(gate_m);
+  const auto facing_dot = static_cast<float>(settings.facing_dot);
+  const auto occlusion = static_cast<float>(settings.occlusion_m);
+  PairSink sink{out, 0, truncated};
   for (size_t f = 1; f < frames.size(); ++f) {
     if (frames[f] == nullptr || frames[f]->count == 0) continue;
+    const bool frame_checked = checked && f < views.images.size();
     const geometry::RigidMotion motion = estimate.motion_b_from_a(0, static_cast<int>(f));
     const Eigen::Matrix3f rotation = motion.rotation.cast<float>();
     const Eigen::Vector3f translation = motion.translation.cast<float>();
     for (size_t k = 0; k < reference.count; ++k) {
       if (part_flags[k] == 0) continue;
       const Eigen::Vector3f& p = reference.positions_m[k];
-      const cloud::Neighbor nn = frames[f]->tree.nearest(rotation * p + translation, static_cast<float>(gate_m));
-      if (!nn.found()) continue;
-      if (count == out.size()) {
-        *truncated = true;
-        return count;
+      const Eigen::Vector3f moved = rotation * p + translation;
+      if (frame_checked) {
+        const Eigen::Vector3f moved_normal = rotation * reference.normals[k];
+        // Turned away (or no normal): its counterpart is not in this frame.
+        if (moved.normalized().dot(moved_normal) > facing_dot) continue;
+        Eigen::Vector3f measured;
+        if (!measured_at(views, f, moved, measured)) continue;
+        const bool hidden = measured.z() < moved.z() - occlusion;  // behind something nearer
+        if (std::abs(moved_normal.dot(moved - measured)) <= gate &&
+            !sink.add(p, measured, settings.point_to_plane ? moved_normal : Eigen::Vector3f::Zero(), weight, f)) {
+          return sink.count;
+        }
+        if (hidden) continue;
       }
-      align::Correspondence& c = out[count++];
-      c.p_a_m = p;
-      c.q_b_m = frames[f]->positions_m[static_cast<size_t>(nn.index)];
-      c.normal_b = point_to_plane ? frames[f]->normals[static_cast<size_t>(nn.index)]
-                                  : Eigen::Vector3f::Zero();
-      c.weight = weight;
-      c.frame_a = 0;
-      c.frame_b = static_cast<uint8_t>(f);
-      c.loss_group = 0;
+      const cloud::Neighbor nn = frames[f]->tree.nearest(moved, gate);
+      if (!nn.found()) continue;
+      const auto index = static_cast<size_t>(nn.index);
+      if (!sink.add(p, frames[f]->positions_m[index],
+                    settings.point_to_plane ? frames[f]->normals[index] : Eigen::Vector3f::Zero(), weight, f)) {
+        return sink.count;
+      }
     }
   }
-  return count;
+  return sink.count;
 }
 
 }  // namespace
@@ -78,7 +132,8 @@ size_t hand_pairs(Span<const FrameHand> hands, double lambda, Span<align::Corres
 
 align::IcpReport refine_joint(Span<const cloud::FrameCloud* const> frames, Span<const uint8_t> part_flags,
                               Span<const FrameHand> hands, const RefineSettings& settings,
-                              align::JointEstimate& estimate, Span<align::Correspondence> pair_buffer) {
+                              align::JointEstimate& estimate, Span<align::Correspondence> pair_buffer,
+                              const segment::Visibility& views) {
   align::IcpReport report;
   const solve::RobustLoss losses[2] = {solve::RobustLoss::cauchy(settings.geo_loss_scale_m),
                                        solve::RobustLoss::cauchy(settings.hand_loss_scale_m)};
@@ -94,9 +149,8 @@ align::IcpReport refine_joint(Span<const cloud::FrameCloud* const> frames, Span<
   Span<align::Correspondence> geometric(pair_buffer.data() + hand_count, pair_buffer.size() - hand_count);
   for (int iteration = 0; iteration < settings.iterations; ++iteration) {
     bool truncated = false;
-    const size_t geo_count = geometric_pairs(frames, part_flags, estimate,
-                                             align::gate_at(gates, iteration),
-                                             settings.point_to_plane, geometric, &truncated);
+    const size_t geo_count = geometric_pairs(frames, part_flags, estimate, align::gate_at(gates, iteration),
+                                             settings, views, geometric, &truncated);
     report.pairs_truncated = report.pairs_truncated || truncated;
     report.pair_count = hand_count + geo_count;
     ++report.outer_iterations;

@@ -11,6 +11,7 @@
 #include "align/icp.hpp"
 #include "align/joint_estimate.hpp"
 #include "cloud/frame_cloud.hpp"
+#include "segment/candidates.hpp"
 #include "track/hand_track.hpp"
 #include "util/span.hpp"
 
@@ -25,6 +26,16 @@ struct RefineSettings {
   double hand_loss_scale_m = 0.05;  // keypoints are noisy and the grip drifts
   int lm_iterations = 10;
   bool point_to_plane = false;  // see align/correspondence.hpp
+  // Revolute joints, when the frames' images are given (see refine_joint):
+  // a reference point pairs with frame f only where its moved normal faces the
+  // camera (ray . n <= facing_dot, the segmentation's grazing limit) and its
+  // pixel has a depth and is not under the person. It then gives its projective
+  // pair (the depth measured at its pixel, point-to-plane on its moved normal,
+  // kept within the gate on either side: a one-sided cut inside the gate would
+  // bias it) and, unless its place is hidden behind something nearer by more
+  // than occlusion_m, its nearest neighbour.
+  double facing_dot = -0.25;
+  double occlusion_m = 0.03;
 };
 
 // The hand of one alignment frame (frame 0, the background, has none).
@@ -39,8 +50,23 @@ size_t hand_pairs(Span<const FrameHand> hands, double lambda, Span<align::Corres
 
 // frames[0] is the reference cloud whose points with part_flags[k] != 0 are
 // the segmentation. Refines the estimate in place; pair_buffer bounds the pairs.
+//
+// views (a camera and one depth image per frame, views.images[0] unused): for a
+// revolute joint, the checks and projective pairs of RefineSettings. Why: the
+// axis of a thin flat part (a door, a lid) is seen only weakly along the part's
+// own normal (a shift d there moves the part's face by d (1 - cos m)), so small
+// biases of the nearest-neighbour pairs move it by centimetres: reference points
+// whose surface has turned away from the camera pair with the part's other face
+// a panel thickness away, hidden ones pair with the hand or the handle in front
+// of them, and on a face seen at a grazing angle the nearest noisy sample is
+// more often one displaced toward the camera. The projective pair has no such
+// selection (the measured depth at the pixel is unbiased). Prismatic joints keep
+// the nearest-neighbour pairs alone: their faces often slide in their own plane,
+// which only the edges' nearest neighbours see (measured on the catalog, the
+// projective pairs make the sliding door's and the drawers' results worse).
 align::IcpReport refine_joint(Span<const cloud::FrameCloud* const> frames, Span<const uint8_t> part_flags,
                               Span<const FrameHand> hands, const RefineSettings& settings,
-                              align::JointEstimate& estimate, Span<align::Correspondence> pair_buffer);
+                              align::JointEstimate& estimate, Span<align::Correspondence> pair_buffer,
+                              const segment::Visibility& views = segment::Visibility{});
 
 }  // namespace artseg::refine
