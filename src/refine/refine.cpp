@@ -10,17 +10,12 @@ namespace {
 // The surface frame f measured at the pixel of camera-frame point p: false
 // outside the image, under the person or where the pixel has no depth.
 bool measured_at(const segment::Visibility& views, size_t f, const Eigen::Vector3f& p, Eigen::Vector3f& measured) {
-  if (!(p.z() > 0.0f)) return false;
-  const Eigen::Vector2d px = views.camera->project(p.cast<double>());
   const segment::FrameImage& image = views.images[f];
-  const double u = std::floor(px.x() + 0.5), v = std::floor(px.y() + 0.5);
-  if (!(u >= 0.0 && v >= 0.0 && u < image.depth.width && v < image.depth.height)) return false;
-  const int ui = static_cast<int>(u), vi = static_cast<int>(v);
-  const size_t k = static_cast<size_t>(vi) * static_cast<size_t>(image.depth.width) + static_cast<size_t>(ui);
-  if (!image.person_bits.empty() && ((image.person_bits[k / 8] >> (k % 8)) & 1u) != 0) return false;
-  const uint16_t counts = image.depth.at(ui, vi);
+  segment::ImagePixel pixel;
+  if (!segment::pixel_of(*views.camera, image, p, pixel) || image.person_at(pixel.index)) return false;
+  const uint16_t counts = image.depth.at(pixel.u, pixel.v);
   if (counts == 0) return false;
-  measured = views.camera->back_project(u, v, counts * image.depth.unit_m).cast<float>();
+  measured = views.camera->back_project(pixel.u, pixel.v, counts * image.depth.unit_m).cast<float>();
   return true;
 }
 
