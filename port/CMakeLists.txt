@@ -1,5 +1,7 @@
 # The port layer: files, formats, the clock and the CLI. With fixtures/, the
 # only place that may use OpenCV (core, imgcodecs, imgproc), nlohmann-json and CLI11.
+# The `artseg` binary links no imgcodecs (on Debian it pulls GDAL, Poppler, HDF5...,
+# ~50 MB resident): PNGs go through port/io's own codec; drawing uses imgproc.
 find_package(ArtsegOpenCV REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
@@ -9,7 +11,7 @@ add_library(artseg_port STATIC)
 target_include_directories(artseg_port PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(artseg_port
   PUBLIC artseg_internal nlohmann_json::nlohmann_json
-  PRIVATE ArtsegOpenCV::imgcodecs ArtsegOpenCV::imgproc)
+  PRIVATE ArtsegOpenCV::imgproc)
 artseg_set_warnings(artseg_port)
 
 # The command-line tool `artseg`. Each command is a source file that registers

@@ -1,6 +1,19 @@
 # The file formats: artseg-recording/1, artseg-result/1, OpenPose keypoints,
-# trajectory text/CSV (shared/design/RECORDING_FORMAT.md).
+# trajectory text/CSV (shared/design/RECORDING_FORMAT.md); PNG through our own codec
+# (crc32, adler32, inflate/deflate, zlib_stream, png_*), no image library.
 target_sources(artseg_port PRIVATE
+  adler32.cpp
+  crc32.cpp
+  deflate.cpp
+  huffman_code_lengths.cpp
+  huffman_decode_table.cpp
+  inflate.cpp
+  lz77_matcher.cpp
+  png_decode.cpp
+  png_encode.cpp
+  png_filter.cpp
+  png_format.cpp
+  zlib_stream.cpp
   atomic_file.cpp
   json_fields.cpp
   png_image.cpp

@@ -1,0 +1,77 @@
+#include "io/lz77_matcher.hpp"
+
+#include <algorithm>
+
+#include "io/deflate_format.hpp"
+
+namespace artseg::io {
+namespace {
+
+namespace df = deflate_format;
+constexpr size_t kWindow = static_cast<size_t>(df::kWindowSize);
+constexpr size_t kWindowMask = kWindow - 1;
+constexpr size_t kMinMatch = static_cast<size_t>(df::kMinMatch);
+constexpr size_t kMaxMatch = static_cast<size_t>(df::kMaxMatch);
+
+uint32_t hash3(const uint8_t* p) {
+  const uint32_t v = static_cast<uint32_t>(p[0]) << 16 | static_cast<uint32_t>(p[1]) << 8 | p[2];
+  return (v * 2654435761u) >> (32 - Lz77Matcher::kHashBits);  // Knuth's multiplicative hash
+}
+
+uint64_t load_le64(const uint8_t* p) {
+  uint64_t v = 0;
+  for (int k = 7; k >= 0; --k) v = v << 8 | p[k];
+  return v;
+}
+
+// The number of equal leading bytes of a and b, at most `limit`.
+size_t common_length(const uint8_t* a, const uint8_t* b, size_t limit) {
+  size_t n = 0;
+  while (n + 8 <= limit) {
+    const uint64_t x = load_le64(a + n) ^ load_le64(b + n);
+    if (x != 0) return n + static_cast<size_t>(__builtin_ctzll(x) / 8);
+    n += 8;
+  }
+  while (n < limit && a[n] == b[n]) ++n;
+  return n;
+}
+
+}  // namespace
+
+Lz77Matcher::Lz77Matcher(const uint8_t* data, size_t size)
+    : data_(data), size_(size), head_(size_t{1} << kHashBits, -1), prev_(kWindow, -1) {}
+
+void Lz77Matcher::insert(size_t pos) {
+  if (pos + kMinMatch > size_) return;
+  const uint32_t h = hash3(data_ + pos);
+  prev_[pos & kWindowMask] = head_[h];
+  head_[h] = static_cast<int32_t>(pos);
+}
+
+Lz77Match Lz77Matcher::find(size_t pos) const {
+  Lz77Match best;
+  if (pos + kMinMatch > size_) return best;
+  const size_t limit = std::min(kMaxMatch, size_ - pos);
+  const uint8_t* here = data_ + pos;
+  int32_t candidate = head_[hash3(here)];
+  for (int chain = 0; chain < kMaxChain && candidate >= 0; ++chain) {
+    const size_t c = static_cast<size_t>(candidate);
+    if (c >= pos || pos - c > kWindow) break;
+    const uint8_t* there = data_ + c;
+    // Only a candidate that beats the best so far at its last byte is worth comparing.
+    if (there[best.length] == here[best.length] || best.length == 0) {
+      const size_t len = common_length(here, there, limit);
+      if (len > best.length && len >= kMinMatch) {
+        best.length = len;
+        best.distance = pos - c;
+        if (len >= kNiceLength || len == limit) break;
+      }
+    }
+    const int32_t next = prev_[c & kWindowMask];
+    if (next >= candidate) break;  // the slot was reused by a newer position: the chain ends
+    candidate = next;
+  }
+  return best;
+}
+
+}  // namespace artseg::io

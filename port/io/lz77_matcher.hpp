@@ -1,0 +1,38 @@
+// The LZ77 half of deflate: the longest earlier match of the bytes at a
+// position, within deflate's 32 KiB window, from hash chains of 3-byte prefixes.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace artseg::io {
+
+struct Lz77Match {
+  size_t length = 0;    // 0, or kMinMatch..kMaxMatch
+  size_t distance = 0;  // 1..kWindowSize
+};
+
+class Lz77Matcher {
+ public:
+  // data[0, size) stays alive and unchanged while the matcher is used.
+  Lz77Matcher(const uint8_t* data, size_t size);
+
+  // The longest match (of at least deflate's minimum length) of data[pos..]
+  // against positions inserted so far, following at most kMaxChain links.
+  Lz77Match find(size_t pos) const;
+  // Makes data[pos..pos+3) findable; positions are inserted in increasing order.
+  void insert(size_t pos);
+
+  static constexpr int kHashBits = 15;
+  static constexpr int kMaxChain = 24;       // candidates compared per search
+  static constexpr size_t kNiceLength = 128;  // a match this long ends the search
+
+ private:
+  const uint8_t* data_;
+  size_t size_;
+  std::vector<int32_t> head_;  // newest position of each hash, or -1
+  std::vector<int32_t> prev_;  // the previous position of the same hash, by position mod window
+};
+
+}  // namespace artseg::io
