@@ -13,7 +13,9 @@ namespace {
 namespace df = deflate_format;
 
 constexpr size_t kSymbolsPerBlock = 16384;
-constexpr size_t kLazyLimit = 32;  // a match at least this long is taken without looking one byte further
+constexpr size_t kLazyLimit = 32;
+constexpr size_t kMaxInsertedMatch = 64;  // longer matches insert only their last kMinMatchTail positions
+constexpr size_t kMinMatchTail = 3;  // a match at least this long is taken without looking one byte further
 constexpr size_t kLitLen = df::kLiteralLengthSymbols;
 constexpr size_t kDist = df::kDistanceSymbols;
 constexpr size_t kCodeLen = df::kCodeLengthSymbols;
@@ -186,7 +188,10 @@ class BlockWriter {
   }
   bool full() const { return symbols_.size() >= kSymbolsPerBlock; }
 
-  // Writes the symbols since the last flush, which cover data[block_start_, end).
+  // Writes the symbols since the last flush, which cover data[block_start_, end),
+  // as the cheapest of: a stored block, the LZ77 symbols with the fixed or with a
+  // dynamic code, or the bytes as literals alone with a dynamic code (noisy data,
+  // such as a colour image's filtered rows, codes smaller without short matches).
   void flush(size_t end, bool final_block) {
     lit_freq_[df::kEndOfBlock] = 1;
     Code<kLitLen> lit;
@@ -195,25 +200,40 @@ class BlockWriter {
     lengths_from(dist_freq_, df::kUsableDistanceSymbols, df::kMaxCodeBits, dist);
     const DynamicHeader header = dynamic_header(lit, dist);
 
+    std::array<uint32_t, kLitLen> byte_freq{};
+    for (size_t k = block_start_; k < end; ++k) ++byte_freq[data_[k]];
+    byte_freq[df::kEndOfBlock] = 1;
+    const std::array<uint32_t, kDist> no_distances{};
+    Code<kLitLen> bytes_lit;
+    Code<kDist> bytes_dist;
+    lengths_from(byte_freq, df::kUsableLiteralLengthSymbols, df::kMaxCodeBits, bytes_lit);
+    lengths_from(no_distances, df::kUsableDistanceSymbols, df::kMaxCodeBits, bytes_dist);
+    const DynamicHeader bytes_header = dynamic_header(bytes_lit, bytes_dist);
+
     const size_t stored_bytes = end - block_start_;
     const uint64_t extra = extra_bits();
-    const uint64_t fixed_bits = 3 + payload_bits(fixed_lit_, fixed_dist_) + extra;
-    const uint64_t dynamic_bits = 3 + header.bits + payload_bits(lit, dist) + extra;
+    const uint64_t fixed_bits = 3 + payload_bits(lit_freq_, dist_freq_, fixed_lit_, fixed_dist_) + extra;
+    const uint64_t dynamic_bits = 3 + header.bits + payload_bits(lit_freq_, dist_freq_, lit, dist) + extra;
+    const uint64_t bytes_bits = 3 + bytes_header.bits + payload_bits(byte_freq, no_distances, bytes_lit, bytes_dist);
     // Stored: to the byte boundary, then LEN/NLEN and the bytes, per 65535-byte block.
     const uint64_t stored_blocks = std::max<uint64_t>(1, (stored_bytes + df::kMaxStoredBlock - 1) / df::kMaxStoredBlock);
     const uint64_t stored_bits = stored_blocks * (3 + 7 + 32) + 8 * static_cast<uint64_t>(stored_bytes);
 
-    if (stored_bits < fixed_bits && stored_bits < dynamic_bits) {
+    const uint64_t best = std::min({stored_bits, fixed_bits, dynamic_bits, bytes_bits});
+    if (best == stored_bits) {
       write_stored(end, final_block);
-    } else if (fixed_bits <= dynamic_bits) {
-      writer_.put(final_block ? 1u : 0u, 1);
-      writer_.put(df::kBlockFixed, 2);
-      write_payload(fixed_lit_, fixed_dist_);
-    } else {
-      writer_.put(final_block ? 1u : 0u, 1);
-      writer_.put(df::kBlockDynamic, 2);
+    } else if (best == fixed_bits) {
+      write_block_header(final_block, df::kBlockFixed);
+      write_symbols(fixed_lit_, fixed_dist_);
+    } else if (best == dynamic_bits) {
+      write_block_header(final_block, df::kBlockDynamic);
       write_dynamic_header(header);
-      write_payload(lit, dist);
+      write_symbols(lit, dist);
+    } else {
+      write_block_header(final_block, df::kBlockDynamic);
+      write_dynamic_header(bytes_header);
+      for (size_t k = block_start_; k < end; ++k) bytes_lit.put(writer_, data_[k]);
+      bytes_lit.put(writer_, df::kEndOfBlock);
     }
     if (final_block) writer_.align();
     symbols_.clear();
@@ -279,14 +299,21 @@ class BlockWriter {
     return bits;
   }
 
-  uint64_t payload_bits(const Code<kLitLen>& lit, const Code<kDist>& dist) const {
+  // The bits of the symbols' codes (without extra bits).
+  static uint64_t payload_bits(const std::array<uint32_t, kLitLen>& lit_freq, const std::array<uint32_t, kDist>& dist_freq,
+                               const Code<kLitLen>& lit, const Code<kDist>& dist) {
     uint64_t bits = 0;
-    for (size_t s = 0; s < kLitLen; ++s) bits += static_cast<uint64_t>(lit_freq_[s]) * lit.lengths[s];
-    for (size_t s = 0; s < kDist; ++s) bits += static_cast<uint64_t>(dist_freq_[s]) * dist.lengths[s];
+    for (size_t s = 0; s < kLitLen; ++s) bits += static_cast<uint64_t>(lit_freq[s]) * lit.lengths[s];
+    for (size_t s = 0; s < kDist; ++s) bits += static_cast<uint64_t>(dist_freq[s]) * dist.lengths[s];
     return bits;
   }
 
-  void write_payload(const Code<kLitLen>& lit, const Code<kDist>& dist) {
+  void write_block_header(bool final_block, uint32_t type) {
+    writer_.put(final_block ? 1u : 0u, 1);
+    writer_.put(type, 2);
+  }
+
+  void write_symbols(const Code<kLitLen>& lit, const Code<kDist>& dist) {
     const SymbolTables& t = symbol_tables();
     for (const Symbol& s : symbols_) {
       if (s.distance == 0) {
@@ -352,7 +379,10 @@ void deflate(const uint8_t* data, size_t size, std::vector<uint8_t>& out) {
         have_match = true;
       } else {
         blocks.match(match.length, match.distance);
-        for (size_t k = 1; k < match.length; ++k) matcher.insert(pos + k);
+        // The positions inside a long match (a run in a mask) are not worth the
+        // hashing: later matches find the run through its start and its last bytes.
+        const size_t first = match.length > kMaxInsertedMatch ? match.length - kMinMatchTail : 1;
+        for (size_t k = first; k < match.length; ++k) matcher.insert(pos + k);
         pos += match.length;
       }
     }

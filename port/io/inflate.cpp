@@ -3,6 +3,7 @@
 #include <array>
 #include <cstring>
 
+#include "io/byte_load.hpp"
 #include "io/codec_error.hpp"
 #include "io/huffman_decode_table.hpp"
 
@@ -70,12 +71,6 @@ FixedTables make_fixed_tables() {
 const FixedTables& fixed_tables() {
   static const FixedTables tables = make_fixed_tables();
   return tables;
-}
-
-uint64_t load_le64(const uint8_t* p) {
-  uint64_t v = 0;
-  for (int k = 7; k >= 0; --k) v = v << 8 | p[k];
-  return v;
 }
 
 class Inflater {
@@ -211,19 +206,20 @@ class Inflater {
     distance_ = &distance_storage_;
   }
 
-  void copy_match(size_t length, size_t distance) {
-    if (distance > static_cast<size_t>(out_ - out_begin_)) {
+  // Appends `length` bytes from `distance` back; returns the new end of the output.
+  static uint8_t* copy_match(const uint8_t* out_begin, uint8_t* out, const uint8_t* out_end, size_t length,
+                             size_t distance) {
+    if (distance > static_cast<size_t>(out - out_begin)) {
       throw CodecError("deflate distance too far back (before the start of the data)");
     }
-    const size_t room = static_cast<size_t>(out_end_ - out_);
+    const size_t room = static_cast<size_t>(out_end - out);
     if (length > room) throw CodecError("deflate stream holds more data than expected");
-    uint8_t* dst = out_;
-    const uint8_t* src = out_ - distance;
-    out_ += length;
+    uint8_t* dst = out;
+    const uint8_t* src = out - distance;
+    uint8_t* const end = out + length;
     if (distance >= 8 && room >= length + 8) {
       // 8 bytes at a time (up to 7 past the match, rewritten later): the source
       // is always at least 8 bytes behind, so every chunk reads finished bytes.
-      uint8_t* const end = dst + length;
       do {
         std::memcpy(dst, src, 8);
         dst += 8;
@@ -234,26 +230,64 @@ class Inflater {
     } else {
       for (size_t k = 0; k < length; ++k) dst[k] = src[k];
     }
+    return end;
   }
 
+  // The hot loop works on local copies of the bit buffer and the pointers: a
+  // store through the uint8_t output may alias any member, locals it cannot.
   void huffman_block(const HuffmanDecodeTable& literal_length, const HuffmanDecodeTable& distance) {
+    const uint32_t* const lit_table = literal_length.primary.data();
+    const uint32_t* const dist_table = distance.primary.data();
+    const uint64_t lit_mask = (uint64_t{1} << literal_length.primary_bits) - 1;
+    const uint64_t dist_mask = (uint64_t{1} << distance.primary_bits) - 1;
+    const uint8_t* const in_end = in_end_;
+    uint8_t* const out_begin = out_begin_;
+    uint8_t* const out_end = out_end_;
+    uint64_t bits = bits_;
+    unsigned count = bit_count_;
+    const uint8_t* in = in_;
+    uint8_t* out = out_;
     for (;;) {
-      refill();  // >= 56 bits: a length code, its extra bits, a distance code and its extra bits
-      const uint32_t e = decode(literal_length);
+      // >= 56 bits: a length code, its extra bits, a distance code and its extra bits.
+      if (in_end - in >= 8) {
+        bits |= load_le64(in) << count;
+        in += (63 - count) >> 3;
+        count |= 56;
+      } else {
+        bits_ = bits, bit_count_ = count, in_ = in;
+        refill();
+        bits = bits_, count = bit_count_, in = in_;
+      }
+      uint32_t e = lit_table[bits & lit_mask];
+      if (he::kind(e) == he::kLong) e = decode_long_code(literal_length, bits);
+      bits >>= he::code_bits(e);
+      count -= he::code_bits(e);
       const uint32_t kind = he::kind(e);
       if (kind == he::kLiteral) {
-        if (out_ == out_end_) throw CodecError("deflate stream holds more data than expected");
-        *out_++ = static_cast<uint8_t>(he::value(e));
+        if (out == out_end) throw CodecError("deflate stream holds more data than expected");
+        *out++ = static_cast<uint8_t>(he::value(e));
         continue;
       }
-      if (kind == he::kEndOfBlock) return;
-      if (kind != he::kLength) throw CodecError("invalid literal/length code in deflate data");
-      const size_t length = he::value(e) + static_cast<size_t>(take(he::extra_bits(e)));
-      const uint32_t d = decode(distance);
+      if (kind != he::kLength) {
+        if (kind == he::kEndOfBlock) break;
+        throw CodecError("invalid literal/length code in deflate data");
+      }
+      const unsigned length_extra = he::extra_bits(e);
+      const size_t length = he::value(e) + static_cast<size_t>(bits & ((uint64_t{1} << length_extra) - 1));
+      bits >>= length_extra;
+      count -= length_extra;
+      uint32_t d = dist_table[bits & dist_mask];
+      if (he::kind(d) == he::kLong) d = decode_long_code(distance, bits);
+      bits >>= he::code_bits(d);
+      count -= he::code_bits(d);
       if (he::kind(d) != he::kDistance) throw CodecError("invalid distance code in deflate data");
-      const size_t dist = he::value(d) + static_cast<size_t>(take(he::extra_bits(d)));
-      copy_match(length, dist);
+      const unsigned distance_extra = he::extra_bits(d);
+      const size_t dist = he::value(d) + static_cast<size_t>(bits & ((uint64_t{1} << distance_extra) - 1));
+      bits >>= distance_extra;
+      count -= distance_extra;
+      out = copy_match(out_begin, out, out_end, length, dist);
     }
+    bits_ = bits, bit_count_ = count, in_ = in, out_ = out;
   }
 
   const uint8_t* in_begin_;

@@ -21,16 +21,18 @@ class Lz77Matcher {
   // The longest match (of at least deflate's minimum length) of data[pos..]
   // against positions inserted so far, following at most kMaxChain links.
   Lz77Match find(size_t pos) const;
-  // Makes data[pos..pos+3) findable; positions are inserted in increasing order.
+  // Makes data[pos..pos+3) findable; positions are inserted in increasing order
+  // (not necessarily all of them).
   void insert(size_t pos);
 
-  static constexpr int kHashBits = 15;
-  static constexpr int kMaxChain = 24;       // candidates compared per search
+  static constexpr int kMaxHashBits = 15;  // smaller inputs get a smaller table (fewer pages to clear)
+  static constexpr int kMaxChain = 8;       // candidates compared per search
   static constexpr size_t kNiceLength = 128;  // a match this long ends the search
 
  private:
   const uint8_t* data_;
   size_t size_;
+  int hash_bits_;
   std::vector<int32_t> head_;  // newest position of each hash, or -1
   std::vector<int32_t> prev_;  // the previous position of the same hash, by position mod window
 };

@@ -1,6 +1,7 @@
 #include "io/png_decode.hpp"
 
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "io/codec_error.hpp"
@@ -107,9 +108,37 @@ void check_signature(const uint8_t* file, size_t size) {
   }
 }
 
+// Buffers kept from one decode to the next on a thread (a recording decodes many
+// images of one size): no allocation and no fresh pages per image. A buffer
+// above kMaxKeptBytes is released after its image.
+constexpr size_t kMaxKeptBytes = size_t{8} << 20;
+
+struct Scratch {
+  std::vector<uint8_t> compressed;
+  std::unique_ptr<uint8_t[]> raw;  // not zero-filled: inflate writes every byte it keeps
+  size_t raw_capacity = 0;
+
+  uint8_t* raw_of(size_t size) {
+    if (size > raw_capacity) {
+      raw.reset(new uint8_t[size]);
+      raw_capacity = size;
+    }
+    return raw.get();
+  }
+  void release_large() {
+    if (raw_capacity > kMaxKeptBytes) {
+      raw.reset();
+      raw_capacity = 0;
+    }
+    if (compressed.capacity() > kMaxKeptBytes) std::vector<uint8_t>().swap(compressed);
+  }
+};
+
+thread_local Scratch t_scratch;
+
 // The concatenated data of the IDAT chunks (which must be consecutive), through IEND.
-std::vector<uint8_t> read_image_data(ChunkReader& chunks) {
-  std::vector<uint8_t> data;
+void read_image_data(ChunkReader& chunks, std::vector<uint8_t>& data) {
+  data.clear();
   bool seen_idat = false, idat_ended = false;
   for (;;) {
     const Chunk c = chunks.next();
@@ -128,7 +157,36 @@ std::vector<uint8_t> read_image_data(ChunkReader& chunks) {
     }
   }
   if (!seen_idat) throw CodecError("PNG has no IDAT (image data) chunk");
-  return data;
+}
+
+// Unfilters the rows of raw (each a filter type byte and row_bytes bytes) and
+// stores their samples in `image`.
+void unfilter_into(const PngInfo& info, uint8_t* raw, PngImage& image) {
+  const size_t row_bytes = info.row_bytes();
+  const size_t stride = row_bytes + 1;
+  const size_t bpp = info.bytes_per_pixel();
+  const std::vector<uint8_t> zeros(row_bytes, 0);
+  const uint8_t* prior = zeros.data();
+  for (size_t v = 0; v < info.height; ++v) {
+    uint8_t* row = raw + v * stride;
+    unfilter_row(row[0], row + 1, prior, row_bytes, bpp);
+    prior = row + 1;
+  }
+  const size_t samples_per_row = static_cast<size_t>(info.width) * static_cast<size_t>(info.channels());
+  if (info.bit_depth == 16) {
+    image.samples16.resize(samples_per_row * info.height);
+    uint16_t* out = image.samples16.data();
+    for (size_t v = 0; v < info.height; ++v) {
+      const uint8_t* row = raw + v * stride + 1;
+      for (size_t i = 0; i < samples_per_row; ++i) out[i] = static_cast<uint16_t>(row[2 * i] << 8 | row[2 * i + 1]);
+      out += samples_per_row;
+    }
+  } else {
+    image.samples8.resize(samples_per_row * info.height);
+    for (size_t v = 0; v < info.height; ++v) {
+      std::memcpy(image.samples8.data() + v * samples_per_row, raw + v * stride + 1, samples_per_row);
+    }
+  }
 }
 
 }  // namespace
@@ -146,43 +204,24 @@ PngImage decode_png(const uint8_t* file, size_t size) {
   image.info = parse_ihdr(chunks.next());
   const PngInfo& info = image.info;
   if (!info.supported()) throw CodecError("PNG kind not supported");
-  const std::vector<uint8_t> compressed = read_image_data(chunks);
+  Scratch& scratch = t_scratch;
+  std::vector<uint8_t>& compressed = scratch.compressed;
+  read_image_data(chunks, compressed);
 
-  const size_t row_bytes = info.row_bytes();
-  const size_t stride = row_bytes + 1;  // the filter type byte, then the row
-  const uint64_t raw_size = uint64_t{stride} * info.height;
+  const uint64_t raw_size = uint64_t{info.row_bytes() + 1} * info.height;  // a filter type byte per row
   if (raw_size > pf::kMaxInflateRatio * compressed.size() + deflate_format::kMaxMatch) {
     throw CodecError("PNG image data (" + std::to_string(compressed.size()) + " bytes) is too short for a " +
                      std::to_string(info.width) + "x" + std::to_string(info.height) + " image");
   }
-  std::vector<uint8_t> raw(static_cast<size_t>(raw_size));
-  zlib_decompress(compressed.data(), compressed.size(), raw.data(), raw.size());
-
-  const size_t bpp = info.bytes_per_pixel();
-  const std::vector<uint8_t> zeros(row_bytes, 0);
-  const uint8_t* prior = zeros.data();
-  for (size_t v = 0; v < info.height; ++v) {
-    uint8_t* row = raw.data() + v * stride;
-    unfilter_row(row[0], row + 1, prior, row_bytes, bpp);
-    prior = row + 1;
+  uint8_t* raw = scratch.raw_of(static_cast<size_t>(raw_size));
+  try {
+    zlib_decompress(compressed.data(), compressed.size(), raw, static_cast<size_t>(raw_size));
+    unfilter_into(info, raw, image);
+  } catch (...) {
+    scratch.release_large();
+    throw;
   }
-
-  const size_t samples_per_row = static_cast<size_t>(info.width) * static_cast<size_t>(info.channels());
-  if (info.bit_depth == 16) {
-    image.samples16.resize(samples_per_row * info.height);
-    uint16_t* out = image.samples16.data();
-    for (size_t v = 0; v < info.height; ++v) {
-      const uint8_t* row = raw.data() + v * stride + 1;
-      for (size_t i = 0; i < samples_per_row; ++i) {
-        *out++ = static_cast<uint16_t>(row[2 * i] << 8 | row[2 * i + 1]);
-      }
-    }
-  } else {
-    image.samples8.resize(samples_per_row * info.height);
-    for (size_t v = 0; v < info.height; ++v) {
-      std::memcpy(image.samples8.data() + v * samples_per_row, raw.data() + v * stride + 1, samples_per_row);
-    }
-  }
+  scratch.release_large();
   return image;
 }
 

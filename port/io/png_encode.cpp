@@ -31,13 +31,12 @@ std::vector<uint8_t> encode(const uint8_t* rows, const PngInfo& info) {
   const size_t row_bytes = info.row_bytes();
   const size_t bpp = info.bytes_per_pixel();
   std::vector<uint8_t> filtered((row_bytes + 1) * info.height);
-  std::vector<uint8_t> scratch(row_bytes);
   const std::vector<uint8_t> zeros(row_bytes, 0);
   const uint8_t* prior = zeros.data();
   for (size_t v = 0; v < info.height; ++v) {
     const uint8_t* row = rows + v * row_bytes;
     uint8_t* out = filtered.data() + v * (row_bytes + 1);
-    out[0] = choose_filter(row, prior, row_bytes, bpp, out + 1, scratch.data());
+    out[0] = choose_filter(row, prior, row_bytes, bpp, out + 1);
     prior = row;
   }
   const std::vector<uint8_t> compressed = zlib_compress(filtered.data(), filtered.size());

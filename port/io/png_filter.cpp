@@ -1,5 +1,6 @@
 #include "io/png_filter.hpp"
 
+#include <array>
 #include <cstring>
 #include <string>
 
@@ -17,33 +18,78 @@ inline uint8_t paeth(int a, int b, int c) {
   const int pa = b > c ? b - c : c - b;          // |p - a| with p = a + b - c
   const int pb = a > c ? a - c : c - a;          // |p - b|
   const int pc = (a + b - 2 * c) < 0 ? 2 * c - a - b : a + b - 2 * c;  // |p - c|
-  if (pa <= pb && pa <= pc) return static_cast<uint8_t>(a);
-  return static_cast<uint8_t>(pb <= pc ? b : c);
+  const int b_or_c = pb <= pc ? b : c;
+  return static_cast<uint8_t>(pa <= pb && pa <= pc ? a : b_or_c);
 }
 
 inline uint8_t add(uint8_t x, int predictor) { return static_cast<uint8_t>(x + predictor); }
 inline uint8_t sub(uint8_t x, int predictor) { return static_cast<uint8_t>(x - predictor); }
 
+// Sub, Average and Paeth with the left (and upper-left) pixel carried in locals:
+// each byte depends on the one bpp before it, and a reload of a byte just
+// stored would wait on the store.
+template <uint8_t Type, size_t Bpp>
+void unfilter_left(uint8_t* row, const uint8_t* prior, size_t n) {
+  std::array<uint8_t, Bpp> a{};  // left
+  std::array<uint8_t, Bpp> c{};  // upper left
+  for (size_t i = 0; i + Bpp <= n; i += Bpp) {
+    for (size_t k = 0; k < Bpp; ++k) {
+      const uint8_t b = prior[i + k];
+      uint8_t x = row[i + k];
+      if constexpr (Type == pf::kFilterSub) {
+        x = add(x, a[k]);
+      } else if constexpr (Type == pf::kFilterAverage) {
+        x = add(x, (a[k] + b) >> 1);
+      } else {
+        x = add(x, paeth(a[k], b, c[k]));
+      }
+      row[i + k] = x;
+      a[k] = x;
+      c[k] = b;
+    }
+  }
+}
+
+template <uint8_t Type>
+void unfilter_left_bpp(uint8_t* row, const uint8_t* prior, size_t n, size_t bpp) {
+  switch (bpp) {
+    case 1: return unfilter_left<Type, 1>(row, prior, n);
+    case 2: return unfilter_left<Type, 2>(row, prior, n);
+    case 3: return unfilter_left<Type, 3>(row, prior, n);
+    default: return unfilter_left<Type, 4>(row, prior, n);
+  }
+}
+
+void unfilter_left_any(uint8_t type, uint8_t* row, const uint8_t* prior, size_t n, size_t bpp) {
+  const size_t first = bpp < n ? bpp : n;
+  if (type == pf::kFilterSub) {
+    for (size_t i = bpp; i < n; ++i) row[i] = add(row[i], row[i - bpp]);
+  } else if (type == pf::kFilterAverage) {
+    for (size_t i = 0; i < first; ++i) row[i] = add(row[i], prior[i] >> 1);
+    for (size_t i = bpp; i < n; ++i) row[i] = add(row[i], (row[i - bpp] + prior[i]) >> 1);
+  } else {
+    for (size_t i = 0; i < first; ++i) row[i] = add(row[i], prior[i]);  // a = c = 0: Paeth picks b
+    for (size_t i = bpp; i < n; ++i) row[i] = add(row[i], paeth(row[i - bpp], prior[i], prior[i - bpp]));
+  }
+}
+
 }  // namespace
 
 void unfilter_row(uint8_t type, uint8_t* row, const uint8_t* prior, size_t n, size_t bpp) {
-  const size_t first = bpp < n ? bpp : n;
   switch (type) {
     case pf::kFilterNone: return;
-    case pf::kFilterSub:
-      for (size_t i = bpp; i < n; ++i) row[i] = add(row[i], row[i - bpp]);
-      return;
     case pf::kFilterUp:
       for (size_t i = 0; i < n; ++i) row[i] = add(row[i], prior[i]);
       return;
+    case pf::kFilterSub:
     case pf::kFilterAverage:
-      for (size_t i = 0; i < first; ++i) row[i] = add(row[i], prior[i] >> 1);
-      for (size_t i = bpp; i < n; ++i) row[i] = add(row[i], (row[i - bpp] + prior[i]) >> 1);
-      return;
     case pf::kFilterPaeth:
-      for (size_t i = 0; i < first; ++i) row[i] = add(row[i], prior[i]);  // a = c = 0: Paeth picks b
-      for (size_t i = bpp; i < n; ++i) row[i] = add(row[i], paeth(row[i - bpp], prior[i], prior[i - bpp]));
-      return;
+      // Rows of 8 and 16-bit samples are whole pixels; other rows take the general loop.
+      if (n % bpp != 0) return unfilter_left_any(type, row, prior, n, bpp);
+      if (bpp > 4) return unfilter_left_any(type, row, prior, n, bpp);
+      return type == pf::kFilterSub       ? unfilter_left_bpp<pf::kFilterSub>(row, prior, n, bpp)
+             : type == pf::kFilterAverage ? unfilter_left_bpp<pf::kFilterAverage>(row, prior, n, bpp)
+                                          : unfilter_left_bpp<pf::kFilterPaeth>(row, prior, n, bpp);
     default: throw CodecError("invalid PNG filter type " + std::to_string(type));
   }
 }
@@ -72,19 +118,28 @@ void filter_row(uint8_t type, const uint8_t* row, const uint8_t* prior, size_t n
   }
 }
 
-uint8_t choose_filter(const uint8_t* row, const uint8_t* prior, size_t n, size_t bpp, uint8_t* out, uint8_t* scratch) {
+uint8_t choose_filter(const uint8_t* row, const uint8_t* prior, size_t n, size_t bpp, uint8_t* out) {
+  // The five sums in one pass (the filtered bytes are not stored), then the winner is written.
+  std::array<uint64_t, pf::kFilterTypes> sum{};
+  const auto add_pixel = [&sum](int x, int a, int b, int c) {
+    const auto magnitude = [](int filtered) {
+      const int byte = filtered & 0xFF;
+      return static_cast<uint64_t>(byte < 128 ? byte : 256 - byte);
+    };
+    sum[pf::kFilterNone] += magnitude(x);
+    sum[pf::kFilterSub] += magnitude(x - a);
+    sum[pf::kFilterUp] += magnitude(x - b);
+    sum[pf::kFilterAverage] += magnitude(x - ((a + b) >> 1));
+    sum[pf::kFilterPaeth] += magnitude(x - paeth(a, b, c));
+  };
+  const size_t first = bpp < n ? bpp : n;
+  for (size_t i = 0; i < first; ++i) add_pixel(row[i], 0, prior[i], 0);
+  for (size_t i = bpp; i < n; ++i) add_pixel(row[i], row[i - bpp], prior[i], prior[i - bpp]);
   uint8_t best = pf::kFilterNone;
-  uint64_t best_sum = UINT64_MAX;
-  for (uint8_t type = 0; type < pf::kFilterTypes; ++type) {
-    filter_row(type, row, prior, n, bpp, scratch);
-    uint64_t sum = 0;
-    for (size_t i = 0; i < n; ++i) sum += scratch[i] < 128 ? scratch[i] : 256u - scratch[i];
-    if (sum < best_sum) {
-      best_sum = sum;
-      best = type;
-      if (n > 0) std::memcpy(out, scratch, n);
-    }
+  for (uint8_t type = 1; type < pf::kFilterTypes; ++type) {
+    if (sum[type] < sum[best]) best = type;
   }
+  filter_row(best, row, prior, n, bpp, out);
   return best;
 }
 

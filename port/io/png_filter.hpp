@@ -16,8 +16,8 @@ void unfilter_row(uint8_t type, uint8_t* row, const uint8_t* prior, size_t n, si
 void filter_row(uint8_t type, const uint8_t* row, const uint8_t* prior, size_t n, size_t bpp, uint8_t* out);
 
 // The type the specification's heuristic picks (section 12.8): the least sum of
-// the filtered bytes taken as signed magnitudes. `scratch` holds n bytes; on
-// return `out` holds the row filtered with the chosen type.
-uint8_t choose_filter(const uint8_t* row, const uint8_t* prior, size_t n, size_t bpp, uint8_t* out, uint8_t* scratch);
+// the filtered bytes taken as signed magnitudes. On return out[0, n) holds the
+// row filtered with the chosen type.
+uint8_t choose_filter(const uint8_t* row, const uint8_t* prior, size_t n, size_t bpp, uint8_t* out);
 
 }  // namespace artseg::io

@@ -12,6 +12,16 @@ target_link_libraries(test_port_io PRIVATE artseg_port ArtsegOpenCV::imgcodecs)
 target_compile_definitions(test_port_io PRIVATE
   ARTSEG_TRACKS_DIR="${PROJECT_SOURCE_DIR}/fixtures/tracks")
 
+# Our PNG codec (port/io: CRC-32, Adler-32, inflate, deflate, PNG reader/writer),
+# with OpenCV's imgcodecs (libpng + zlib) as the oracle.
+artseg_add_test(test_port_png
+  test_png_checksums.cpp
+  test_png_deflate.cpp
+  test_png_decode.cpp
+  test_png_corrupt.cpp)
+target_link_libraries(test_port_png PRIVATE artseg_port ArtsegOpenCV::imgcodecs)
+target_compile_definitions(test_port_png PRIVATE ARTSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Runs the built `artseg` executable on the bundled trajectories.
 artseg_add_test(test_cli_fit_track test_cli_fit_track.cpp)
 target_link_libraries(test_cli_fit_track PRIVATE artseg_port)
