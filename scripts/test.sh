@@ -51,7 +51,7 @@ SANITIZER_ENV=(
 
 # The fuzz step: seconds per target, and the targets (tests/fuzz/).
 FUZZ_SECONDS="${ARTSEG_FUZZ_SECONDS:-30}"
-FUZZ_TARGETS=(fuzz_manifest fuzz_keypoints fuzz_trajectory fuzz_c_api)
+FUZZ_TARGETS=(fuzz_manifest fuzz_keypoints fuzz_trajectory fuzz_png fuzz_c_api)
 
 declare -A RESULT=() COUNTS=() BUILD_S=() TEST_S=()
 overall=0

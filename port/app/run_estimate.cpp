@@ -48,6 +48,11 @@ void report(const EstimateOptions& options, const char* stage, size_t done, size
 
 EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options) {
   EstimateRun run;
+  // What the estimator takes of a frame: depth, keypoints and (unless left out) the person mask.
+  io::FrameParts parts;
+  parts.person_mask = options.use_person_masks;
+  parts.color = false;
+  parts.part_mask = false;
   const double start_s = monotonic_seconds(nullptr);
   const io::RecordingManifest manifest = io::read_manifest(dir);
   const artseg_camera_t camera = io::c_camera(manifest.camera, manifest.depth_unit_m);
@@ -79,7 +84,7 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
   const size_t frame_count = manifest.frame_indices.size();
   run.hand_track_px.reserve(frame_count);
   for (size_t k = 0; k < frame_count; ++k) {
-    const io::Frame frame = io::read_frame(dir, manifest, manifest.frame_indices[k]);
+    const io::Frame frame = io::read_frame(dir, manifest, manifest.frame_indices[k], parts);
     report(options, "reading frames", k + 1, frame_count);
     const io::HandKeypoints* hand = io::choose_hand(frame, manifest.hand);
     run.hand_track_px.push_back(keypoint_centroid_px(hand, options.config.keypoint_min_confidence));
@@ -136,7 +141,7 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
       status = artseg_frame_mask(estimator.get(), k, mask.values.data(), w);
       if (status == ARTSEG_ERR_FRAME_NOT_BUFFERED) {
         // Hand the frame in again: memory stays bounded however long the recording.
-        const io::Frame frame = io::read_frame(dir, manifest, manifest.frame_indices[k]);
+        const io::Frame frame = io::read_frame(dir, manifest, manifest.frame_indices[k], parts);
         const bool with_mask = options.use_person_masks && frame.person_mask.has_value();
         status = artseg_mask_from_depth(estimator.get(), frame.depth.counts.data(), w,
                                         with_mask ? frame.person_mask->values.data() : nullptr, w,

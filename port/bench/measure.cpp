@@ -46,10 +46,11 @@ WorkloadFigures measure_workload(const LoadedWorkload& workload, const MeasureOp
   fig.push_stages = push_breakdown(workload, core.config);
 
   if (!options.end_to_end) return fig;
-  std::vector<double> floor, in_process, cli, cli_wall;
+  std::vector<double> floor, floor_artseg, in_process, cli, cli_wall;
   app::EstimateOptions estimate_options;
   for (int rep = 0; rep < options.repetitions; ++rep) {
-    floor.push_back(decode_and_backproject(workload.dir).ms);
+    floor.push_back(decode_and_backproject(workload.dir, FloorDecoder::kOpenCv).ms);
+    floor_artseg.push_back(decode_and_backproject(workload.dir, FloorDecoder::kArtseg).ms);
     const HeapCounts before = heap_counts();
     reset_heap_peak();
     const double start_ms = cpu_ms();
@@ -70,6 +71,7 @@ WorkloadFigures measure_workload(const LoadedWorkload& workload, const MeasureOp
     }
   }
   fig.floor_ms = summarize(floor);
+  fig.floor_artseg_decoder_ms = summarize(floor_artseg);
   fig.in_process_ms = summarize(in_process);
   fig.cli_ms = summarize(cli);
   fig.cli_wall_ms = summarize(cli_wall);

@@ -28,6 +28,7 @@ struct WorkloadFigures {
   // End to end (30-frame workloads).
   // CPU time (the CLI child's user + system); cli_wall_ms for reference.
   Summary floor_ms, in_process_ms, cli_ms, cli_wall_ms;
+  Summary floor_artseg_decoder_ms;  // the floor with port/io's PNG decoder instead of OpenCV's
   double ratio_in_process = 0.0, ratio_cli = 0.0;  // medians over the floor's median
   std::string cli_status;                           // "ok" or why not
   double cli_peak_rss_mb = 0.0;

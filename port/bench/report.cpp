@@ -65,7 +65,8 @@ std::string format_table(const std::vector<WorkloadFigures>& figures, int repeti
                 b.frames, b.hand_ms, b.labels_ms, b.cloud_ms, b.voxel_grid_ms, b.tree_ms, b.queries_ms,
                 b.backproject_ms, b.normals_ms, b.points_per_frame, b.labelled_pixels);
     if (f.floor_ms.n > 0) {
-      out += line("  floor: decode + back-project   %s", spread(f.floor_ms).c_str());
+      out += line("  floor: decode + back-project   %s  (OpenCV's PNG decoder)", spread(f.floor_ms).c_str());
+      out += line("    the same, artseg's decoder   %s", spread(f.floor_artseg_decoder_ms).c_str());
       out += line("  end to end, in process         %s  = %.2fx floor", spread(f.in_process_ms).c_str(),
                   f.ratio_in_process);
       if (f.cli_ms.n > 0) {
@@ -129,6 +130,7 @@ nlohmann::json figures_json(const std::vector<WorkloadFigures>& figures, const s
                            {"frames", b.frames}};
     if (f.floor_ms.n > 0) {
       w["end_to_end"] = {{"floor_ms", summary_json(f.floor_ms)},
+                         {"floor_artseg_decoder_ms", summary_json(f.floor_artseg_decoder_ms)},
                          {"in_process_ms", summary_json(f.in_process_ms)},
                          {"cli_cpu_ms", summary_json(f.cli_ms)},
                          {"cli_wall_ms", summary_json(f.cli_wall_ms)},

@@ -358,8 +358,11 @@ class BlockWriter {
 }  // namespace
 
 void deflate(const uint8_t* data, size_t size, std::vector<uint8_t>& out) {
+  // The hash chains are kept per thread: images of one size follow each other.
+  thread_local Lz77Tables tables;
+  out.reserve(out.size() + size / 8 + 64);
   BlockWriter blocks(data, out);
-  Lz77Matcher matcher(data, size);
+  Lz77Matcher matcher(data, size, tables);
   size_t pos = 0;
   bool have_match = false;  // `match` was found at `pos` already (the lazy step)
   Lz77Match match;

@@ -44,12 +44,11 @@ size_t common_length(const uint8_t* a, const uint8_t* b, size_t limit) {
 
 }  // namespace
 
-Lz77Matcher::Lz77Matcher(const uint8_t* data, size_t size)
-    : data_(data),
-      size_(size),
-      hash_bits_(hash_bits_for(size)),
-      head_(size_t{1} << hash_bits_, -1),
-      prev_(std::min(kWindow, std::max<size_t>(size, 1)), -1) {}
+Lz77Matcher::Lz77Matcher(const uint8_t* data, size_t size, Lz77Tables& tables)
+    : data_(data), size_(size), hash_bits_(hash_bits_for(size)), head_(tables.head), prev_(tables.prev) {
+  head_.assign(size_t{1} << hash_bits_, -1);
+  prev_.assign(std::min(kWindow, std::max<size_t>(size, 1)), -1);
+}
 
 void Lz77Matcher::insert(size_t pos) {
   if (pos + kMinMatch > size_) return;

@@ -13,10 +13,18 @@ struct Lz77Match {
   size_t distance = 0;  // 1..kWindowSize
 };
 
+// The hash chains' storage, which a caller may keep from one input to the next
+// (no fresh pages to fault in per image).
+struct Lz77Tables {
+  std::vector<int32_t> head;  // newest position of each hash, or -1
+  std::vector<int32_t> prev;  // the previous position of the same hash, by position mod window
+};
+
 class Lz77Matcher {
  public:
-  // data[0, size) stays alive and unchanged while the matcher is used.
-  Lz77Matcher(const uint8_t* data, size_t size);
+  // data[0, size) stays alive and unchanged, and `tables` is not used by another
+  // matcher, while this one is used.
+  Lz77Matcher(const uint8_t* data, size_t size, Lz77Tables& tables);
 
   // The longest match (of at least deflate's minimum length) of data[pos..]
   // against positions inserted so far, following at most kMaxChain links.
@@ -33,8 +41,8 @@ class Lz77Matcher {
   const uint8_t* data_;
   size_t size_;
   int hash_bits_;
-  std::vector<int32_t> head_;  // newest position of each hash, or -1
-  std::vector<int32_t> prev_;  // the previous position of the same hash, by position mod window
+  std::vector<int32_t>& head_;
+  std::vector<int32_t>& prev_;
 };
 
 }  // namespace artseg::io

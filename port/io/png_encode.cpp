@@ -13,6 +13,7 @@ namespace {
 namespace pf = png_format;
 
 constexpr size_t kIdatChunkBytes = size_t{1} << 20;
+constexpr size_t kMaxKeptBytes = size_t{8} << 20;  // a larger row buffer is released after its image
 
 void put_be32(std::vector<uint8_t>& out, uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<uint8_t>(v >> shift));
@@ -30,7 +31,9 @@ void put_chunk(std::vector<uint8_t>& out, uint32_t type, const uint8_t* data, si
 std::vector<uint8_t> encode(const uint8_t* rows, const PngInfo& info) {
   const size_t row_bytes = info.row_bytes();
   const size_t bpp = info.bytes_per_pixel();
-  std::vector<uint8_t> filtered((row_bytes + 1) * info.height);
+  // Kept per thread (every byte is rewritten): no fresh pages per image.
+  thread_local std::vector<uint8_t> filtered;
+  filtered.resize((row_bytes + 1) * info.height);
   const std::vector<uint8_t> zeros(row_bytes, 0);
   const uint8_t* prior = zeros.data();
   for (size_t v = 0; v < info.height; ++v) {
@@ -40,6 +43,7 @@ std::vector<uint8_t> encode(const uint8_t* rows, const PngInfo& info) {
     prior = row;
   }
   const std::vector<uint8_t> compressed = zlib_compress(filtered.data(), filtered.size());
+  if (filtered.capacity() > kMaxKeptBytes) std::vector<uint8_t>().swap(filtered);
 
   std::vector<uint8_t> file(pf::kSignature.begin(), pf::kSignature.end());
   file.reserve(compressed.size() + 64);

@@ -1,5 +1,6 @@
 #include "io/png_filter.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <string>
@@ -119,6 +120,16 @@ void filter_row(uint8_t type, const uint8_t* row, const uint8_t* prior, size_t n
 }
 
 uint8_t choose_filter(const uint8_t* row, const uint8_t* prior, size_t n, size_t bpp, uint8_t* out) {
+  // A row of zeros (None) or a copy of the one above (Up) sums to 0, which no
+  // filter beats: most rows of a mask. Checked first, by a cheap comparison.
+  if (std::all_of(row, row + n, [](uint8_t x) { return x == 0; })) {
+    filter_row(pf::kFilterNone, row, prior, n, bpp, out);
+    return pf::kFilterNone;
+  }
+  if (std::equal(row, row + n, prior)) {
+    filter_row(pf::kFilterUp, row, prior, n, bpp, out);
+    return pf::kFilterUp;
+  }
   // The five sums in one pass (the filtered bytes are not stored), then the winner is written.
   std::array<uint64_t, pf::kFilterTypes> sum{};
   const auto add_pixel = [&sum](int x, int a, int b, int c) {

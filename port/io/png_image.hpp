@@ -1,6 +1,6 @@
-// PNG files of the recording and result formats, through OpenCV imgcodecs:
-// 16-bit single-channel depth, 8-bit single-channel masks, 8-bit RGB colour
-// (RGB in memory; OpenCV's BGR order is converted here and nowhere else).
+// PNG files of the recording and result formats, through our own codec
+// (png_decode.hpp / png_encode.hpp; no image library): 16-bit single-channel
+// depth, 8-bit single-channel masks, 8-bit RGB colour (RGB in memory and on disk).
 #pragma once
 
 #include <string>
@@ -10,8 +10,9 @@
 namespace artseg::io {
 
 // Each reader throws IoError naming the file when it is missing, not a PNG,
-// truncated or corrupted (OpenCV cannot decode it), or of the wrong bit depth
-// or channel count.
+// truncated or corrupted ("PNG is truncated or corrupted: <what>"), of a kind
+// the codec does not read (interlaced, palette, 1/2/4-bit), or of the wrong bit
+// depth or channel count.
 DepthImage read_depth_png(const std::string& path);
 MaskImage read_mask_png(const std::string& path);
 // 8-bit, 3 channels (an alpha channel, if present, is dropped).

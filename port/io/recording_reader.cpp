@@ -141,7 +141,7 @@ std::optional<ColorImage> read_background_color(const std::string& dir,
   return checked_size(read_color_png(path), path, manifest.camera);
 }
 
-Frame read_frame(const std::string& dir, const RecordingManifest& manifest, int index) {
+Frame read_frame(const std::string& dir, const RecordingManifest& manifest, int index, const FrameParts& parts) {
   const auto it = std::lower_bound(manifest.frame_indices.begin(), manifest.frame_indices.end(), index);
   if (it == manifest.frame_indices.end() || *it != index) {
     throw IoError(frame_file(dir, index, FrameFileKind::kDepth), "frame is not in the recording");
@@ -154,15 +154,15 @@ Frame read_frame(const std::string& dir, const RecordingManifest& manifest, int 
   const std::string keypoints_path = frame_file(dir, index, FrameFileKind::kKeypoints);
   if (!is_file(keypoints_path)) throw IoError(keypoints_path, "keypoint file is missing");
   frame.people = read_openpose_keypoints(keypoints_path);
-  if (files.has_person_mask) {
+  if (files.has_person_mask && parts.person_mask) {
     const std::string path = frame_file(dir, index, FrameFileKind::kPerson);
     frame.person_mask = checked_size(read_mask_png(path), path, manifest.camera);
   }
-  if (files.has_color) {
+  if (files.has_color && parts.color) {
     const std::string path = frame_file(dir, index, FrameFileKind::kColor);
     frame.color = checked_size(read_color_png(path), path, manifest.camera);
   }
-  if (files.has_part_mask) {
+  if (files.has_part_mask && parts.part_mask) {
     const std::string path = frame_file(dir, index, FrameFileKind::kPart);
     frame.part_mask = checked_size(read_mask_png(path), path, manifest.camera);
   }

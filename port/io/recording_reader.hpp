@@ -44,8 +44,17 @@ RecordingManifest parse_manifest_text(const std::string& text, const std::string
 DepthImage read_background_depth(const std::string& dir, const RecordingManifest& manifest);
 std::optional<ColorImage> read_background_color(const std::string& dir,
                                                 const RecordingManifest& manifest);
-// One frame by its file index (which must be in manifest.frame_indices).
-Frame read_frame(const std::string& dir, const RecordingManifest& manifest, int index);
+// Which of a frame's optional images read_frame() reads (the depth image and the
+// keypoints always): the estimate needs neither the colour nor the ground truth,
+// and a colour PNG takes longer to decode than the depth.
+struct FrameParts {
+  bool person_mask = true;
+  bool color = true;
+  bool part_mask = true;
+};
+// One frame by its file index (which must be in manifest.frame_indices); the
+// optional images left out of `parts` stay nullopt and are not opened.
+Frame read_frame(const std::string& dir, const RecordingManifest& manifest, int index, const FrameParts& parts = {});
 // nullopt if the recording has no ground_truth.json; its states must be one per frame.
 std::optional<GroundTruth> read_ground_truth(const std::string& dir, const RecordingManifest& manifest);
 GroundTruth parse_ground_truth_text(const std::string& text, const std::string& source,

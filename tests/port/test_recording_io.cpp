@@ -373,3 +373,27 @@ TEST_CASE("the writer refuses inconsistent recordings and unwritable folders") {
                Contains("d.png") && Contains("buffer holds 107 values"));
   }
 }
+
+TEST_CASE("read_frame reads only the optional images asked for") {
+  test::ScratchDir dir("rec-parts");
+  io::write_recording(dir.path(), test::sample_recording(31, true));
+  const io::RecordingManifest manifest = io::read_manifest(dir.path());
+  const int index = manifest.frame_indices[0];
+  REQUIRE(manifest.frames[0].has_color);
+  REQUIRE(manifest.frames[0].has_person_mask);
+  const io::Frame all = io::read_frame(dir.path(), manifest, index);
+  CHECK(all.color.has_value());
+  CHECK(all.person_mask.has_value());
+  // A colour file that cannot be read: the default read refuses it, a read without colour never opens it.
+  write_text(dir.path() + "/frames/" + io::frame_stem(index) + "_color.png", "not a png");
+  CHECK_THAT(test::io_error_of([&] { io::read_frame(dir.path(), manifest, index); }), Contains("_color.png"));
+  io::FrameParts parts;
+  parts.color = false;
+  parts.part_mask = false;
+  const io::Frame some = io::read_frame(dir.path(), manifest, index, parts);
+  CHECK_FALSE(some.color.has_value());
+  CHECK_FALSE(some.part_mask.has_value());
+  REQUIRE(some.person_mask.has_value());
+  CHECK(some.person_mask->values == all.person_mask->values);
+  CHECK(some.depth.counts == all.depth.counts);
+}
