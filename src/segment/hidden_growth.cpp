@@ -1,5 +1,6 @@
 #include "segment/hidden_growth.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "cloud/depth_noise.hpp"
@@ -56,22 +57,44 @@ size_t grow_mask_over_hidden(const cloud::DepthView& depth, Span<const cloud::Pi
     return mask[pixel] == kPart;
   };
 
-  size_t added = 0;
-  for (int sweep = 0; sweep < settings.max_sweeps; ++sweep) {
-    size_t added_now = 0;
-    if (sweep % 2 == 0) {
-      for (int v = 0; v < depth.height; ++v) {
-        for (int u = 0; u < depth.width; ++u) {
-          if (try_take(u, v, u - 1, v) || try_take(u, v, u, v - 1)) ++added_now;
-        }
-      }
-    } else {
-      for (int v = depth.height - 1; v >= 0; --v) {
-        for (int u = depth.width - 1; u >= 0; --u) {
-          if (try_take(u, v, u + 1, v) || try_take(u, v, u, v + 1)) ++added_now;
-        }
+  // The rows holding part pixels. A forward sweep takes a pixel only next to
+  // a part pixel on its left or above, so it starts at the first such row and
+  // ends past the last one once a row stays without part pixels; the backward
+  // sweep likewise upward. The rows it skips could take nothing.
+  int first_row = depth.height, last_row = -1;
+  for (int v = 0; v < depth.height; ++v) {
+    for (size_t k = static_cast<size_t>(v) * width; k < static_cast<size_t>(v + 1) * width; ++k) {
+      if (mask[k] == kPart) {
+        first_row = std::min(first_row, v);
+        last_row = v;
+        break;
       }
     }
+  }
+  size_t added = 0;
+  for (int sweep = 0; sweep < settings.max_sweeps && last_row >= 0; ++sweep) {
+    size_t added_now = 0;
+    const bool forward = sweep % 2 == 0;
+    const int step = forward ? 1 : -1;
+    int new_first = depth.height, new_last = -1;
+    bool previous_has_part = false;
+    for (int v = forward ? first_row : last_row; v >= 0 && v < depth.height; v += step) {
+      const bool inside = v >= first_row && v <= last_row;
+      if (!inside && !previous_has_part) break;
+      bool has_part = false;
+      for (int i = 0; i < depth.width; ++i) {
+        const int u = forward ? i : depth.width - 1 - i;
+        if (try_take(u, v, u - step, v) || try_take(u, v, u, v - step)) ++added_now;
+        has_part = has_part || mask[static_cast<size_t>(v) * width + static_cast<size_t>(u)] == kPart;
+      }
+      if (has_part) {
+        new_first = std::min(new_first, v);
+        new_last = std::max(new_last, v);
+      }
+      previous_has_part = has_part;
+    }
+    first_row = std::min(first_row, new_first);
+    last_row = std::max(last_row, new_last);
     added += added_now;
     if (added_now == 0 && sweep > 0) break;
   }
