@@ -4,10 +4,11 @@
 // the reference, their points lie inside the closed furniture, where no
 // reference point is, so part_mask() cannot place them. They are taken when
 // they are dynamic, depth-continuous in the image with pixels already on the
-// part, and their point, moved back, is hidden in the reference view behind
-// what the reference saw (the room seen past an opened door is continuous
-// with nothing on the part; the person stands in front of the reference
-// surface, not behind it).
+// part, and their point, moved back, is not in front of what the reference
+// saw at its pixel (behind it, or on it within the static threshold where a
+// face leaves the part's seen surface at its edge). The room seen past an
+// opened door is continuous with nothing on the part; the person stands in
+// front of the reference surface.
 #pragma once
 
 #include <cstdint>
