@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cloud/depth_noise.hpp"
+#include "segment/visibility.hpp"
 
 namespace artseg::segment {
 namespace {
@@ -25,18 +26,16 @@ size_t grow_mask_over_hidden(const cloud::DepthView& depth, Span<const cloud::Pi
   const Eigen::Vector3f translation = T_ref_frame.translation.cast<float>();
   const auto width = static_cast<size_t>(depth.width);
   const auto continuity = static_cast<float>(settings.continuity_factor);
+  const FrameImage reference{reference_depth, {}};  // for pixel_of (no person in the reference)
 
   const auto depth_at = [&](int u, int v) { return cloud::depth_or_zero_m(depth.at(u, v), depth.unit_m, range); };
   // Whether the pixel, of depth z_m, is a hidden face of the part.
   const auto qualifies = [&](size_t pixel, float z_m) {
     if (labels[pixel] != cloud::PixelLabel::kDynamic) return false;
     const Eigen::Vector3f x_ref = rotation * rays.point(pixel, z_m) + translation;
-    if (!(x_ref.z() > 0.0f)) return false;
-    const Eigen::Vector2d px = camera.project(x_ref.cast<double>());
-    const double ur = std::floor(px.x() + 0.5), vr = std::floor(px.y() + 0.5);
-    if (!(ur >= 0.0 && vr >= 0.0 && ur < reference_depth.width && vr < reference_depth.height)) return false;
-    const float seen_m =
-        cloud::depth_or_zero_m(reference_depth.at(static_cast<int>(ur), static_cast<int>(vr)), reference_depth.unit_m, range);
+    ImagePixel seen_at;
+    if (!pixel_of(camera, reference, x_ref, seen_at)) return false;
+    const float seen_m = cloud::depth_or_zero_m(reference_depth.at(seen_at.u, seen_at.v), reference_depth.unit_m, range);
     if (seen_m <= 0.0f) return false;
     const double z_ref = static_cast<double>(x_ref.z());
     const double threshold_m = cloud::static_threshold_m(z_ref, range.static_min_threshold_m, range.static_sigma_factor);
