@@ -501,6 +501,9 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
                                             settings_.clusters, settings_.grow, segment_min_state(joint),
                                             segment::ClusterScratch{cluster_of_, cluster_queue_},
                                             part_flags_.first(background_cloud_.count));
+    segmented += segment::grow_along_axis(background_cloud_, joint, settings_.clusters, settings_.axis_band,
+                                          segment::ClusterScratch{cluster_of_, cluster_queue_},
+                                          part_flags_.first(background_cloud_.count));
     result.timing.segmentation_ms += elapsed_ms(clock_, stage_start);
   }
 

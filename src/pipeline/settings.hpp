@@ -5,6 +5,7 @@
 #include "artseg/artseg.h"
 #include "cloud/frame_cloud.hpp"
 #include "refine/refine.hpp"
+#include "segment/axis_band_growth.hpp"
 #include "segment/candidates.hpp"
 #include "segment/clustering.hpp"
 #include "segment/hidden_growth.hpp"
@@ -22,6 +23,7 @@ struct EstimatorSettings {
   segment::CandidateSettings candidates;        // tau of the later passes
   segment::ClusterSettings clusters;
   segment::GrowSettings grow;  // after the last pass, for the masks
+  segment::AxisBandSettings axis_band;  // after it: a hinged part's strip along its axis
   segment::HiddenGrowSettings hidden_growth;  // each frame's mask over the faces the reference never saw
   refine::RefineSettings refine;
   int refine_rounds = 2;

@@ -32,6 +32,17 @@ size_t grow_mask_over_hidden(const cloud::DepthView& depth, Span<const cloud::Pi
   // Whether the pixel, of depth z_m, is a hidden face of the part.
   const auto qualifies = [&](size_t pixel, float z_m) {
     if (labels[pixel] != cloud::PixelLabel::kDynamic) return false;
+    // Farther than the reference at its own pixel: seen through where the
+    // part was (into a chest, an oven), not a face of the part, which moved
+    // out of the furniture.
+    const float behind_m = cloud::depth_or_zero_m(
+        reference_depth.at(static_cast<int>(pixel % width), static_cast<int>(pixel / width)), reference_depth.unit_m,
+        range);
+    if (behind_m > 0.0f &&
+        static_cast<double>(z_m - behind_m) >
+            cloud::static_threshold_m(behind_m, range.static_min_threshold_m, range.static_sigma_factor)) {
+      return false;
+    }
     const Eigen::Vector3f x_ref = rotation * rays.point(pixel, z_m) + translation;
     ImagePixel seen_at;
     if (!pixel_of(camera, reference, x_ref, seen_at)) return false;

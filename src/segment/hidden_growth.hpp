@@ -8,7 +8,9 @@
 // saw at its pixel (behind it, or on it within the static threshold where a
 // face leaves the part's seen surface at its edge). The room seen past an
 // opened door is continuous with nothing on the part; the person stands in
-// front of the reference surface.
+// front of the reference surface. A pixel farther than the reference at its
+// own pixel looks through where the part was (into a chest or an oven, whose
+// inside meets the opened panel at the hinge) and is not taken.
 #pragma once
 
 #include <cstdint>

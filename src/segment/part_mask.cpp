@@ -1,5 +1,9 @@
 #include "segment/part_mask.hpp"
 
+#include <cmath>
+
+#include "cloud/depth_noise.hpp"
+
 namespace artseg::segment {
 
 Box3f part_bounds(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags, float margin_m) {
@@ -27,7 +31,7 @@ size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> la
       const size_t pixel = static_cast<size_t>(v) * static_cast<size_t>(depth.width) + static_cast<size_t>(u);
       mask_out[pixel] = 0;
       const cloud::PixelLabel label = labels[pixel];
-      if (label != cloud::PixelLabel::kStatic && label != cloud::PixelLabel::kDynamic) continue;
+      if (label == cloud::PixelLabel::kInvalid) continue;
       const float z = cloud::depth_or_zero_m(depth.at(u, v), depth.unit_m, range);
       if (z <= 0.0f) continue;
       const Eigen::Vector3f x = rays.point(pixel, z);
@@ -35,6 +39,19 @@ size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> la
       if (!part_box.contains(x_ref)) continue;
       const cloud::Neighbor moved = reference.tree.nearest(x_ref, tau_m);
       if (!moved.found() || part_flags[static_cast<size_t>(moved.index)] == 0) continue;
+      if (label == cloud::PixelLabel::kPerson) {
+        // The person mask is a segmenter's guess, grown twice over (by the
+        // segmenter and by the labels). The depth says where the person
+        // really is: a pixel whose point lies on the part's surface, moved to
+        // this frame, sees the part; the hand and the arm stand in front of it.
+        const auto index = static_cast<size_t>(moved.index);
+        const Eigen::Vector3f& normal = reference.normals[index];
+        if (normal.squaredNorm() < 0.5f) continue;
+        const double off_surface_m = std::abs(normal.dot(x_ref - reference.positions_m[index]));
+        if (off_surface_m > cloud::static_threshold_m(z, range.static_min_threshold_m, range.static_sigma_factor)) {
+          continue;
+        }
+      }
       if (label == cloud::PixelLabel::kStatic) {
         const cloud::Neighbor still = reference.tree.nearest(x, tau_m);
         if (still.found() && part_flags[static_cast<size_t>(still.index)] == 0 &&

@@ -2,7 +2,10 @@
 // pixel is on the part when its point, moved back to the reference by the
 // frame's state, lies on the segmented part, unless the pixel is static and
 // its point, left where it is, lies on the non-part scene (explained by the
-// static scene).
+// static scene). A pixel under the person mask is on the part only when its
+// point, moved back, lies on the part's surface within the static threshold
+// (the segmenter's mask is grown, the labels grow it again; the hand and arm
+// stand in front of the surface).
 #pragma once
 
 #include <cstdint>

@@ -108,3 +108,73 @@ TEST_CASE("hidden growth: off, or with nothing to grow from, the mask is unchang
   CHECK(d.grow(mask, off) == 0);
   CHECK(mask == before);
 }
+
+namespace {
+
+// Flat depth images on the test camera: the reference a wall at 2 m; the
+// frame a part seed (columns < 60, at 2 m, given in the mask) next to a
+// region at `region_mm` (columns 60 .. 99), wall elsewhere.
+struct FlatScene {
+  artseg::geometry::PinholeCamera camera = artseg::test::mini_camera();
+  std::vector<uint16_t> reference_mm, frame_mm;
+  std::vector<uint8_t> mask;
+  std::vector<artseg::cloud::PixelLabel> labels;
+  std::vector<artseg::cloud::Vec2f> ray_storage;
+  artseg::cloud::RayTable rays;
+
+  explicit FlatScene(uint16_t region_mm) {
+    const auto pixels = static_cast<size_t>(camera.width * camera.height);
+    reference_mm.assign(pixels, 2000);
+    frame_mm.assign(pixels, 2000);
+    mask.assign(pixels, 0);
+    for (size_t k = 0; k < pixels; ++k) {
+      const auto u = static_cast<int>(k % static_cast<size_t>(camera.width));
+      if (u < 60) mask[k] = 255;
+      if (u >= 60 && u < 100) frame_mm[k] = region_mm;
+    }
+    labels.resize(pixels);
+    std::vector<uint8_t> scratch(pixels);
+    artseg::cloud::label_pixels(view(frame_mm), view(reference_mm), artseg::cloud::MaskView{},
+                                artseg::cloud::LabelSettings{}, Span<uint8_t>(scratch.data(), scratch.size()),
+                                Span<artseg::cloud::PixelLabel>(labels.data(), labels.size()));
+    ray_storage.resize(artseg::cloud::RayTable::entries(camera));
+    rays.build(camera, Span<artseg::cloud::Vec2f>(ray_storage.data(), ray_storage.size()));
+  }
+  artseg::cloud::DepthView view(const std::vector<uint16_t>& mm) const {
+    return artseg::cloud::DepthView{mm.data(), camera.width, camera.height, static_cast<size_t>(camera.width), 0.001};
+  }
+  // The region's pixels taken after growing with the frame moved back by
+  // back_z_m along the optical axis.
+  size_t grow(double back_z_m) {
+    artseg::geometry::RigidMotion T_ref_frame;
+    T_ref_frame.translation = Vec3(0, 0, back_z_m);
+    grow_mask_over_hidden(view(frame_mm), Span<const artseg::cloud::PixelLabel>(labels.data(), labels.size()), rays,
+                          artseg::cloud::LabelSettings{}, camera, view(reference_mm), T_ref_frame,
+                          HiddenGrowSettings{}, Span<uint8_t>(mask.data(), mask.size()));
+    size_t taken = 0;
+    for (size_t k = 0; k < mask.size(); ++k) {
+      const auto u = static_cast<int>(k % static_cast<size_t>(camera.width));
+      if (u >= 60 && u < 100 && mask[k] == 255) ++taken;
+      if (u >= 100) CHECK(mask[k] == 0);  // the static wall is never taken
+    }
+    return taken;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("hidden growth: not through where the part was, only what stands out of the furniture") {
+  const size_t region = 40 * 144;
+  SECTION("a face 4 cm in front of the reference, behind it once moved back: taken") {
+    FlatScene scene(1960);
+    CHECK(scene.grow(0.06) == region);
+  }
+  SECTION("a surface 5 cm beyond the reference at its own pixel (a chest's inside seen past the lid): not taken") {
+    // Moved back it lies behind the reference surface, which the rule
+    // before this one took.
+    FlatScene scene(2050);
+    CHECK(scene.grow(0.0) == 0);
+    FlatScene moved(2050);
+    CHECK(moved.grow(0.06) == 0);
+  }
+}
