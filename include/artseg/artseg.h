@@ -140,8 +140,12 @@ typedef struct artseg_config_t {
   /* The type decision (beyond the paper's bare 30-degree rule): a straight
    * track's slow wobble (the grip slides, the arm is compliant) bends it, so the
    * circle's bow b = r (1 - cos(swept / 2)) is explained by the line model at a
-   * cost of b^2 / (2 * bow_scale^2) in log-odds. Default 0.006 m (tuned on
-   * simulated tracks with 1-3 cm wobble, tests/support/track_sim.hpp). */
+   * cost of b^2 / (2 * bow_scale^2) in log-odds: with the default log-odds
+   * margin, a circle bowing less than sqrt(10) bow_scale (4.7 mm) is a line
+   * whatever its BIC. Default 0.0015 m (tuned on the simulated tracks of
+   * tests/support/track_sim.hpp, hand-in-depth and tracked-handle profiles
+   * alike: a larger scale, e.g. 6 mm, gains 0.5 % on the first and loses
+   * 9 % on the second; tests/fit/test_type_decision.cpp). */
   double revolute_bow_scale_m;
   /* The log-odds the circle must win by: revolute when
    * min(dBIC / 2, b^2 / (2 bow_scale^2)) exceeds this. Default 5. Range [0, 100]. */

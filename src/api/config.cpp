@@ -125,7 +125,7 @@ extern "C" void artseg_config_default(artseg_config_t* config) {
   config->hand_jump_gate_m = 0.3;
   config->min_frames = 3;
   // Type decision (ours, tuned on simulated tracks; see tests/fit/test_type_decision.cpp).
-  config->revolute_bow_scale_m = 0.006;
+  config->revolute_bow_scale_m = 0.0015;
   config->revolute_min_log_odds = 5.0;
 }
 

@@ -23,6 +23,9 @@ constexpr double kExtraCircleParams = 2.0;
 // log-loss on the tuning tracks (seeds 3..1502 of tests/support/track_sim's
 // first version, before its draws were made portable;
 // confidence bins 0.5-0.6 ... 0.9-1.0 then held 69, 83, 88, 90, 95 % right).
+// Re-checked with the 1.5 mm bow scale (session 5): still the log-loss
+// optimum on the first profile's tuning tracks (bins 68, 76, 85, 87, 94 %
+// right); on the tracked-handle profile the optimum is 1.0 (0.3 is cautious).
 constexpr double kConfidenceScale = 0.3;
 
 double logistic_confidence(double score) {

@@ -6,11 +6,25 @@
 //     dBIC: the BIC difference of line and circle (2 extra parameters) with the
 //     sample count deflated by the circle residuals' correlation length;
 //     bow: the circle's sagitta over the swept angle. The min says: the circle
-//     must explain the data better than the line (BIC) AND bend more than a
-//     straight track's slow wobble would (a 1-3 cm wobble can bend a 10 cm
-//     pull into a 90-degree "arc" of 7 cm radius, whose bow is still small).
+//     must explain the data better than the line (BIC; the slow wobble is
+//     discounted through the correlation length) AND bend by more than a few
+//     millimetres (revolute_bow_scale_m 1.5 mm: a bow under 4.7 mm is a line).
 //     The swept angle (the paper's 30-degree rule) enters through the bow; a
 //     separate 30-degree term added nothing on the tuning tracks (measured).
+//     Tried on the tuning tracks and left out (no gain, see
+//     tests/fit/test_type_decision.cpp): a bow scale of 6 mm (+0.5 % on the
+//     hand-in-depth profile, -9 % on the tracked-handle one), a bow scale
+//     growing with the track's wobble beyond its white noise (the circle
+//     absorbs the wobble: nothing is left to measure), a Gaussian-process
+//     wobble (low-order Fourier terms in time shared by both hypotheses) with
+//     a bow term in the chord coordinate, and a logistic model of 12 features.
+//     The cost of the small scale: a track whose error is a smooth,
+//     systematic bend is typed revolute. The catalog's one such case is the
+//     shallow desk drawer's hand track without person masks (the arm pulls
+//     the hand centroid: a 1.2 cm bow over 14 points, 4 mm scatter), which
+//     the hand baseline now types revolute (confidence 0.78; the estimator's
+//     depth check still types it prismatic). A scale of 4 mm would keep it
+//     prismatic at 93 % (instead of 98 %) on the tracked-handle tuning tracks.
 //   - confidence = logistic(0.3 |log-odds|), in [0.5, 1] (the 0.3 calibrated on
 //     the tuning tracks, see type_decision.cpp).
 #pragma once

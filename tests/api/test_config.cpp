@@ -24,7 +24,7 @@ TEST_CASE("the default config holds the paper's constants and validates") {
   CHECK(config.ransac_stop_inlier_fraction == 0.9);
   CHECK(config.circle_loss_scale_m == 0.01);
   CHECK(config.revolute_min_swept_angle_rad == Approx(30.0 * M_PI / 180.0));
-  CHECK(config.revolute_bow_scale_m == 0.006);
+  CHECK(config.revolute_bow_scale_m == 0.0015);
   CHECK(config.revolute_min_log_odds == 5.0);
   artseg_status status;
   CHECK(validate_message(config, &status).empty());

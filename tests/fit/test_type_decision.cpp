@@ -8,6 +8,13 @@
 // per statement, our own distributions): the tracks of a seed changed, the
 // model did not, the decision was not re-tuned and the figures were re-measured
 // (re-tuning the two parameters on the new tuning tracks gained 0.5 %).
+// Session 5 added the simulator's tracked-handle profile (1-3 mm noise, 0-5
+// mm wobble; the first profile unchanged) and re-tuned revolute_bow_scale_m
+// on both profiles' tuning seeds 3..1502 (1500 tracks per kind and profile):
+// 6 mm -> 1.5 mm; tuning balanced accuracy 85.6 -> 85.1 % on the first
+// profile, 89.2 -> 98.0 % on the tracked handle. Held out, the old 6 mm
+// decision gets 84.0 % on the first profile and 90.2 % (doors 80.7) on the
+// tracked handle; the figures of the new one are in the comments below.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -136,7 +143,7 @@ TEST_CASE("the simulator's noise-free door is an exact arc about its true axis")
   }
 }
 
-// Measured (x86-64 and aarch64 alike): 55 of 60 (91.7 %).
+// Measured (x86-64): 53 of 60 (88.3 %; 55 of 60 with the old 6 mm bow scale).
 TEST_CASE("straight pulls whose free circle sweeps more than 30 degrees are prismatic") {
   // Find such pulls among held-out drawer tracks: the bare rule fails each of
   // them by construction (checked), ours must type them prismatic.
@@ -185,11 +192,11 @@ TEST_CASE("a clean 35-degree door arc is revolute, a clean pull prismatic") {
   }
 }
 
-// KNOWN FAILURE (measured, see the WARN lines in the log; x86-64 and aarch64
-// alike): 20-degree doors 19 % revolute (bare rule 41 %), 35-degree doors
-// 75 % (bare rule 82 %). With the simulator's 1-3 cm wobble a 20-degree door
+// KNOWN FAILURE (measured, see the WARN lines in the log; x86-64):
+// 20-degree doors 24 % revolute (bare rule 41 %), 35-degree doors 76 %
+// (bare rule 82 %). With the simulator's 1-3 cm wobble a 20-degree door
 // of radius <= 1 m bends by at most 1.5 cm, the same as a wobbling straight
-// pull (pulls: median bow 1.2 cm, 95th percentile 2.8 cm on the tuning
+// pull (pulls: fitted bow median 1.1 cm, 90th percentile 2.3 cm on the tuning
 // seeds); the decision tuned for balanced accuracy calls most of them prismatic.
 TEST_CASE("door arcs of 20 and 35 degrees are revolute", "[!shouldfail]") {
   SimSpec door20 = SimSpec::of(SimKind::kDoorArc);
@@ -224,14 +231,16 @@ struct Accuracy {
   }
 };
 
-Accuracy measure(uint64_t first_seed, int doors) {
+using ProfileFn = SimSpec (*)(SimKind);
+
+Accuracy measure(uint64_t first_seed, int doors, ProfileFn profile = &SimSpec::of) {
   Accuracy acc;
   const int per_kind[3] = {doors, doors / 2, doors / 2};
   const SimKind kinds[3] = {SimKind::kDoorArc, SimKind::kDrawerPull, SimKind::kNearlyStraight};
   for (int k = 0; k < 3; ++k) {
     for (int i = 0; i < per_kind[k]; ++i) {
       const SimTrack track = test::simulate_track(
-          SimSpec::of(kinds[k]), first_seed + static_cast<uint64_t>(10000 * k + i));
+          profile(kinds[k]), first_seed + static_cast<uint64_t>(10000 * k + i));
       double confidence = 0.0;
       const bool right = our_type(track, &confidence) == truth_type(track);
       ++acc.count[k];
@@ -243,40 +252,66 @@ Accuracy measure(uint64_t first_seed, int doors) {
   return acc;
 }
 
-}  // namespace
+// The accuracy line of the log, and the mean confidences.
+struct Report {
+  double mean_confidence_right = 0.0;
+  double mean_confidence_wrong = 0.0;
+};
 
-TEST_CASE("type accuracy over held-out realistic tracks, ours vs the bare 30-degree rule") {
-  const Accuracy acc = measure(kHeldOutSeed + 100000, 300);
+Report report(const Accuracy& acc, const char* profile) {
   const int ours_right = acc.ours[0] + acc.ours[1] + acc.ours[2];
   const int total = acc.count[0] + acc.count[1] + acc.count[2];
-  char line[512];
+  char line[600];
   std::snprintf(line, sizeof line,
-                "held-out accuracy (%d doors, %d pulls, %d nearly straight): "
+                "%s held-out accuracy (%d doors, %d pulls, %d nearly straight): "
                 "ours %.1f %% (doors %.1f, pulls %.1f, nearly straight %.1f), "
                 "bare 30-deg rule %.1f %% (doors %.1f, pulls %.1f, nearly straight %.1f); "
                 "mean confidence right %.3f, wrong %.3f",
-                acc.count[0], acc.count[1], acc.count[2], 100.0 * acc.balanced(acc.ours),
+                profile, acc.count[0], acc.count[1], acc.count[2], 100.0 * acc.balanced(acc.ours),
                 100.0 * acc.ours[0] / acc.count[0], 100.0 * acc.ours[1] / acc.count[1],
                 100.0 * acc.ours[2] / acc.count[2], 100.0 * acc.balanced(acc.bare),
                 100.0 * acc.bare[0] / acc.count[0], 100.0 * acc.bare[1] / acc.count[1],
                 100.0 * acc.bare[2] / acc.count[2],
-                acc.confidence_sum_right / ours_right,
+                acc.confidence_sum_right / std::max(1, ours_right),
                 acc.confidence_sum_wrong / std::max(1, total - ours_right));
   WARN(line);
   std::printf("%s\n", line);
+  return {acc.confidence_sum_right / std::max(1, ours_right),
+          acc.confidence_sum_wrong / std::max(1, total - ours_right)};
+}
+
+}  // namespace
+
+TEST_CASE("type accuracy over held-out realistic tracks, ours vs the bare 30-degree rule") {
+  const Accuracy acc = measure(kHeldOutSeed + 100000, 300);
+  const Report r = report(acc, "hand-in-depth profile:");
   // What this decision does reach (a regression guard; the target is below).
   CHECK(acc.balanced(acc.ours) > acc.balanced(acc.bare) + 0.03);
   // Confidence means something: right decisions are surer than wrong ones.
-  CHECK(acc.confidence_sum_right / ours_right >
-        acc.confidence_sum_wrong / std::max(1, total - ours_right));
+  CHECK(r.mean_confidence_right > r.mean_confidence_wrong);
 }
 
-// KNOWN FAILURE: the project's target of 95 % is not reached on these tracks
-// (measured 84.0 %: doors 76.7, pulls 90.7, nearly straight 92.0; bare rule
-// 75.5 %). 12 % of the simulated doors have a true sagitta below the pulls'
-// median wobble bow (1.2 cm), 24 % below 2.3 cm; no rule on the track's shape
-// separates those (the hand-orientation cue of ALGORITHM.md stage 2 needs the
-// keypoints, which this API does not get).
+// The second simulator profile (a tracked handle: 1-3 mm noise, 0-5 mm
+// wobble; tests/support/track_sim.hpp), measured on its own held-out seeds
+// with the same decision (tuned on both profiles' tuning seeds 3..1502).
+TEST_CASE("type accuracy over held-out tracked-handle tracks, ours vs the bare 30-degree rule") {
+  const Accuracy acc = measure(kHeldOutSeed + 200000, 300, &SimSpec::tracked_handle);
+  const Report r = report(acc, "tracked-handle profile:");
+  CHECK(acc.balanced(acc.ours) > acc.balanced(acc.bare) + 0.05);
+  CHECK(acc.balanced(acc.ours) >= 0.95);
+  CHECK(r.mean_confidence_right > r.mean_confidence_wrong);
+}
+
+// KNOWN FAILURE: the project's target of 95 % is not reached on the first
+// (hand-in-depth) profile: measured 83.8 % (doors 78.3, pulls 88.0, nearly
+// straight 90.7; bare rule 75.5 %; the old 6 mm bow scale 84.0 %). It is
+// reached on the tracked-handle profile (97.7 %, the test above). On the
+// tuning seeds 22 % of the first profile's doors have a true sagitta under
+// 2 cm, where the pulls' fitted wobble bows lie (median 1.1 cm, 90th
+// percentile 2.3 cm); our decision types 30 % of those doors revolute, and every
+// shape cue we tried left the tuning accuracy at 85-86.5 % (see
+// fit/type_decision.hpp). The hand-orientation cue of ALGORITHM.md stage 2
+// needs the keypoints, which this API does not get.
 TEST_CASE("type accuracy reaches the project's 95 % target", "[!shouldfail]") {
   const Accuracy acc = measure(kHeldOutSeed + 100000, 300);
   CHECK(acc.balanced(acc.ours) >= 0.95);

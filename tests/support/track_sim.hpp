@@ -21,6 +21,15 @@
 //   pose           a uniform random rotation; the hinge / drawer start at
 //                  x, y in [-0.5, 0.5] m, z in [1, 3] m in the camera frame
 // Every range can be narrowed in SimSpec for a targeted case.
+//
+// A second, milder profile (SimSpec::tracked_handle, added after the first
+// was fixed; the first and its defaults are unchanged): a handle tracked by a
+// marker or motion capture rather than a hand seen in depth: the same paths,
+// timing, outliers and poses, white noise 1..3 mm and wobble 0..5 mm (the
+// tracker sits on the handle, no grip slides). The paper's bare 30-degree
+// rule gets about 84 % on it (75 % on the first profile; about 91 % on the
+// issue's real handle set, whose doors presumably seldom sweep less than 30
+// degrees: both profiles keep sweeps of 15..90 degrees).
 #pragma once
 
 #include <cstddef>
@@ -56,6 +65,13 @@ struct SimSpec {
   static SimSpec of(SimKind kind) {
     SimSpec spec;
     spec.kind = kind;
+    return spec;
+  }
+  // The tracked-handle profile (see the header comment).
+  static SimSpec tracked_handle(SimKind kind) {
+    SimSpec spec = of(kind);
+    spec.noise_sigma_m = {0.001, 0.003};
+    spec.wobble_m = {0.0, 0.005};
     return spec;
   }
 };
