@@ -215,6 +215,27 @@ TEST_CASE("door arcs of 20 and 35 degrees are revolute", "[!shouldfail]") {
   CHECK(r35.ours >= 0.9);
 }
 
+// The same doors on the tracked-handle profile (1-3 mm noise, 0-5 mm
+// wobble), where a bow of a few millimetres stands out of the noise.
+// Measured (x86-64): 20-degree doors 97 % (bare rule 5 %), 35-degree 99 %
+// (bare rule 97 %).
+TEST_CASE("tracked-handle door arcs of 20 and 35 degrees are revolute") {
+  SimSpec door20 = SimSpec::tracked_handle(SimKind::kDoorArc);
+  door20.door_sweep_deg = {20, 20};
+  door20.door_radius_m = {0.7, 1.0};
+  SimSpec door35 = SimSpec::tracked_handle(SimKind::kDoorArc);
+  door35.door_sweep_deg = {35, 35};
+  door35.door_radius_m = {0.4, 1.0};
+  const Rates r20 = rates(door20, kHeldOutSeed + 5000, 100, ARTSEG_JOINT_REVOLUTE);
+  const Rates r35 = rates(door35, kHeldOutSeed + 6000, 100, ARTSEG_JOINT_REVOLUTE);
+  WARN("tracked-handle 20-degree doors (r 0.7-1.0 m) typed revolute: ours "
+       << 100.0 * r20.ours << " %, bare rule " << 100.0 * r20.bare << " %");
+  WARN("tracked-handle 35-degree doors (r 0.4-1.0 m) typed revolute: ours "
+       << 100.0 * r35.ours << " %, bare rule " << 100.0 * r35.bare << " %");
+  CHECK(r20.ours >= 0.9);
+  CHECK(r35.ours >= 0.9);
+}
+
 namespace {
 
 struct Accuracy {
