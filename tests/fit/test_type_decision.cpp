@@ -143,7 +143,7 @@ TEST_CASE("the simulator's noise-free door is an exact arc about its true axis")
   }
 }
 
-// Measured (x86-64): 53 of 60 (88.3 %; 55 of 60 with the old 6 mm bow scale).
+// Measured (x86-64 and aarch64 alike): 53 of 60 (88.3 %; 55 of 60 with the old 6 mm bow scale).
 TEST_CASE("straight pulls whose free circle sweeps more than 30 degrees are prismatic") {
   // Find such pulls among held-out drawer tracks: the bare rule fails each of
   // them by construction (checked), ours must type them prismatic.
@@ -192,7 +192,7 @@ TEST_CASE("a clean 35-degree door arc is revolute, a clean pull prismatic") {
   }
 }
 
-// KNOWN FAILURE (measured, see the WARN lines in the log; x86-64):
+// KNOWN FAILURE (measured, see the WARN lines in the log; x86-64 and aarch64 alike):
 // 20-degree doors 24 % revolute (bare rule 41 %), 35-degree doors 76 %
 // (bare rule 82 %). With the simulator's 1-3 cm wobble a 20-degree door
 // of radius <= 1 m bends by at most 1.5 cm, the same as a wobbling straight
@@ -217,7 +217,7 @@ TEST_CASE("door arcs of 20 and 35 degrees are revolute", "[!shouldfail]") {
 
 // The same doors on the tracked-handle profile (1-3 mm noise, 0-5 mm
 // wobble), where a bow of a few millimetres stands out of the noise.
-// Measured (x86-64): 20-degree doors 97 % (bare rule 5 %), 35-degree 99 %
+// Measured (x86-64 and aarch64 alike): 20-degree doors 97 % (bare rule 5 %), 35-degree 99 %
 // (bare rule 97 %).
 TEST_CASE("tracked-handle door arcs of 20 and 35 degrees are revolute") {
   SimSpec door20 = SimSpec::tracked_handle(SimKind::kDoorArc);

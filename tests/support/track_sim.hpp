@@ -27,7 +27,7 @@
 // marker or motion capture rather than a hand seen in depth: the same paths,
 // timing, outliers and poses, white noise 1..3 mm and wobble 0..5 mm (the
 // tracker sits on the handle, no grip slides). The paper's bare 30-degree
-// rule gets about 84 % on it (75 % on the first profile; about 91 % on the
+// rule gets about 85 % on it (75 % on the first profile; about 91 % on the
 // issue's real handle set, whose doors presumably seldom sweep less than 30
 // degrees: both profiles keep sweeps of 15..90 degrees).
 #pragma once
