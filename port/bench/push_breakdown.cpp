@@ -24,6 +24,7 @@ double now_ms() { return cpu_ms(); }
 // The buffers push_frame uses, from one arena.
 struct Buffers {
   Span<cloud::Vec2f> rays;
+  Span<float> depth_table;
   Span<cloud::PixelLabel> labels;
   Span<uint8_t> scratch;
   Span<uint32_t> queries;
@@ -32,12 +33,13 @@ struct Buffers {
   void layout(Arena& arena, size_t pixels, const pipeline::EstimatorSettings& s) {
     const size_t background_capacity = s.background_capacity_factor * s.max_points_per_frame;
     rays = arena.allocate<cloud::Vec2f>(pixels);
+    depth_table = arena.allocate<float>(cloud::DepthTable::kEntries);
     labels = arena.allocate<cloud::PixelLabel>(pixels);
     scratch = arena.allocate<uint8_t>(pixels);
     queries = arena.allocate<uint32_t>(s.max_queries_per_frame);
     background.reserve(arena, background_capacity);
     cloud.reserve(arena, s.max_points_per_frame);
-    voxels.reserve(arena, background_capacity);
+    voxels.reserve(arena, background_capacity, pixels);
   }
 };
 
@@ -63,6 +65,8 @@ PushBreakdown push_breakdown(const LoadedWorkload& workload, const artseg_config
   b.layout(arena, pixels, settings);
   cloud::RayTable rays;
   rays.build(camera, b.rays);
+  cloud::DepthTable depth_table;
+  depth_table.build(c_camera.depth_unit_m, settings.cloud.labels, b.depth_table);
 
   const cloud::DepthView background{workload.recording.background_depth.counts.data(), camera.width, camera.height,
                                     width, c_camera.depth_unit_m};
@@ -81,14 +85,15 @@ PushBreakdown push_breakdown(const LoadedWorkload& workload, const artseg_config
     if (!observed.detected) continue;
     const cloud::Vec3f hand_m = observed.centroid_m.cast<float>();
     if (!background_built) {
-      cloud::label_pixels(background, background, cloud::MaskView{}, settings.cloud.labels, b.scratch, b.labels);
-      cloud::build_frame_cloud(background, Span<const cloud::PixelLabel>(b.labels.data(), pixels), rays, &hand_m,
+      cloud::label_pixels(background, background, cloud::MaskView{}, depth_table, settings.cloud.labels, b.scratch,
+                          b.labels);
+      cloud::build_frame_cloud(background, Span<const cloud::PixelLabel>(b.labels.data(), pixels), rays, depth_table, &hand_m,
                                settings.cloud, b.voxels, b.background);
       background_built = true;
     }
     hand.push_back(hand_ms);
     t = now_ms();
-    cloud::label_pixels(view, background, person, settings.cloud.labels, b.scratch, b.labels);
+    cloud::label_pixels(view, background, person, depth_table, settings.cloud.labels, b.scratch, b.labels);
     labels.push_back(now_ms() - t);
 
     // Standalone back-projection and normals over the pixels the cloud pass visits.
@@ -97,7 +102,7 @@ PushBreakdown push_breakdown(const LoadedWorkload& workload, const artseg_config
     size_t count = 0;
     for (size_t k = 0; k < pixels; ++k) {
       if (!labelled(b.labels[k])) continue;
-      const float z = cloud::depth_or_zero_m(f.depth[k], c_camera.depth_unit_m, settings.cloud.labels);
+      const float z = depth_table.metres(f.depth[k]);
       sum += rays.point(k, z).x();
       ++count;
     }
@@ -109,17 +114,17 @@ PushBreakdown push_breakdown(const LoadedWorkload& workload, const artseg_config
       for (int u = 0; u < camera.width; ++u) {
         const size_t k = static_cast<size_t>(v) * width + static_cast<size_t>(u);
         if (!labelled(b.labels[k])) continue;
-        const float z = cloud::depth_or_zero_m(f.depth[k], c_camera.depth_unit_m, settings.cloud.labels);
+        const float z = depth_table.metres(f.depth[k]);
         if (z <= 0.0f || (rays.point(k, z) - hand_m).squaredNorm() > roi2) continue;
         cloud::Vec3f n = cloud::Vec3f::Zero();
-        if (cloud::normal_at(view, rays, settings.cloud.labels, u, v, z, settings.cloud.normals, n)) sum += n.z();
+        if (cloud::normal_at(view, depth_table, rays, u, v, z, settings.cloud.normals, n)) sum += n.z();
       }
     }
     normals.push_back(now_ms() - t);
     g_sink = sum;
 
     t = now_ms();
-    cloud::build_frame_cloud(view, Span<const cloud::PixelLabel>(b.labels.data(), pixels), rays, &hand_m,
+    cloud::build_frame_cloud(view, Span<const cloud::PixelLabel>(b.labels.data(), pixels), rays, depth_table, &hand_m,
                              settings.cloud, b.voxels, b.cloud);
     cloud_ms.push_back(now_ms() - t);
     points += static_cast<double>(b.cloud.count);

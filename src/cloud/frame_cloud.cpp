@@ -2,60 +2,168 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <cstddef>
 
 #include "cloud/voxel_key.hpp"
 
 namespace artseg::cloud {
 namespace {
 
-// Adds the pixels of one label to the table at one voxel edge; false when the
-// cells would outnumber `limit` (then the table holds a partial pass). Without
-// normals only the cells and their point sums are made (a trial of an edge:
-// the cells and where a partial pass stops do not depend on the normals).
-bool voxelise(const DepthView& depth, Span<const PixelLabel> labels, const RayTable& rays,
-              const Vec3f* roi_centre_m, PixelLabel only, float voxel_m, const CloudSettings& settings,
-              size_t limit, bool with_normals, VoxelScratch& scratch, size_t& cell_count) {
+using Sample = VoxelScratch::Sample;
+
+// One label's samples in scan order: first, first + step, ... (step -1 walks
+// the static samples stored from the back).
+struct SampleRun {
+  const Sample* first = nullptr;
+  std::ptrdiff_t step = 1;
+  size_t count = 0;
+  uint64_t tag = 0;  // the voxel key's tag: 1 for the dynamic points
+  const Sample& operator[](size_t k) const { return first[static_cast<std::ptrdiff_t>(k) * step]; }
+};
+
+struct FrameInputs {
+  const DepthView& depth;
+  const RayTable& rays;
+  const DepthTable& table;
+  const CloudSettings& settings;
+};
+
+size_t pixel_of(const Sample& s, int width) {
+  return static_cast<size_t>(s.v) * static_cast<size_t>(width) + static_cast<size_t>(s.u);
+}
+
+float depth_of(const Sample& s, const FrameInputs& in) { return in.table.metres(in.depth.at(s.u, s.v)); }
+
+// The slot of key in the table: its cell, or the empty slot where it goes.
+size_t find_slot(const VoxelScratch& scratch, int64_t key) {
   const size_t mask = scratch.cells.size() - 1;
+  size_t slot = static_cast<size_t>(hash_key(key)) & mask;
+  while (scratch.cells[slot].key != kEmptyKey && scratch.cells[slot].key != key) slot = (slot + 1) & mask;
+  return slot;
+}
+
+// Empties the cells insertion_order[begin, end) names (the table held only those).
+void clear_inserted(VoxelScratch& scratch, size_t begin, size_t end) {
+  for (size_t k = begin; k < end; ++k) scratch.cells[scratch.insertion_order[k]].key = kEmptyKey;
+}
+
+// Forgets the remembered keys (a pass's table changes between passes).
+void forget_recent(VoxelScratch& scratch) {
+  for (VoxelScratch::RecentKey& r : scratch.recent) r = VoxelScratch::RecentKey{kEmptyKey, 0};
+}
+
+VoxelScratch::RecentKey& recent_of(VoxelScratch& scratch, const Sample& s) {
+  return scratch.recent[static_cast<size_t>(s.u) & (VoxelScratch::kRecentKeys - 1)];
+}
+
+// A coarsening trial: whether the run's cells at this edge fit, i.e. whether
+// at most limit - cells_before new cells are needed. The table is left as it
+// was. A key equal to the previous sample's or to the last one of its column
+// (mod kRecentKeys) is in the table already: no probe.
+bool run_fits(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t cells_before, size_t limit,
+              VoxelScratch& scratch) {
+  if (cells_before >= limit) return run.count == 0;
+  // Each sample makes at most one cell.
+  if (run.count <= limit - cells_before) return true;
+  forget_recent(scratch);
   const float inverse_voxel = 1.0f / voxel_m;
-  const float roi2 = settings.roi_radius_m * settings.roi_radius_m;
-  const uint64_t tag = only == PixelLabel::kDynamic ? 1u : 0u;
-  for (int v = 0; v < depth.height; ++v) {
-    for (int u = 0; u < depth.width; ++u) {
-      const size_t pixel = static_cast<size_t>(v) * static_cast<size_t>(depth.width) + static_cast<size_t>(u);
-      if (labels[pixel] != only) continue;
-      const float z = depth_or_zero_m(depth.at(u, v), depth.unit_m, settings.labels);
-      if (z <= 0.0f) continue;
-      const Vec3f p = rays.point(pixel, z);
-      if (roi_centre_m != nullptr && (p - *roi_centre_m).squaredNorm() > roi2) continue;
-      const int64_t key = voxel_key(p, inverse_voxel, tag);
-      size_t slot = static_cast<size_t>(hash_key(key)) & mask;
-      while (scratch.cells[slot].key != kEmptyKey && scratch.cells[slot].key != key) {
-        slot = (slot + 1) & mask;
-      }
+  size_t cell_count = cells_before;
+  VoxelScratch::RecentKey last{kEmptyKey, 0};
+  bool fits = true;
+  for (size_t k = 0; k < run.count; ++k) {
+    const Sample& s = run[k];
+    const int64_t key = voxel_key(in.rays.point(pixel_of(s, in.depth.width), depth_of(s, in)), inverse_voxel, run.tag);
+    VoxelScratch::RecentKey& recent = recent_of(scratch, s);
+    if (key == last.key || key == recent.key) {
+      if (key == last.key) recent = last;
+      continue;
+    }
+    const size_t slot = find_slot(scratch, key);
+    last = VoxelScratch::RecentKey{key, slot};
+    recent = last;
+    if (scratch.cells[slot].key == key) continue;
+    if (cell_count == limit) {
+      fits = false;
+      break;
+    }
+    scratch.cells[slot].key = key;
+    scratch.insertion_order[cell_count++] = static_cast<uint32_t>(slot);
+  }
+  clear_inserted(scratch, cells_before, cell_count);
+  return fits;
+}
+
+// Adds the run's samples to the table at one edge, with their normals, until
+// a new cell would outnumber limit (the pass then stops, as a partial pass).
+void add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t limit, VoxelScratch& scratch,
+             size_t& cell_count) {
+  forget_recent(scratch);
+  const float inverse_voxel = 1.0f / voxel_m;
+  VoxelScratch::RecentKey last{kEmptyKey, 0};
+  for (size_t k = 0; k < run.count; ++k) {
+    const Sample& s = run[k];
+    const size_t pixel = pixel_of(s, in.depth.width);
+    const float depth_m = depth_of(s, in);
+    const Vec3f p = in.rays.point(pixel, depth_m);
+    const int64_t key = voxel_key(p, inverse_voxel, run.tag);
+    VoxelScratch::RecentKey& recent = recent_of(scratch, s);
+    if (key == last.key) {
+      recent = last;
+    } else if (key == recent.key) {
+      last = recent;
+    } else {
+      const size_t slot = find_slot(scratch, key);
       VoxelScratch::Cell& cell = scratch.cells[slot];
       if (cell.key == kEmptyKey) {
-        if (cell_count == limit) return false;
+        if (cell_count == limit) return;
         cell = VoxelScratch::Cell{key, {0, 0, 0}, {0, 0, 0}, 0, static_cast<uint32_t>(pixel)};
         scratch.insertion_order[cell_count++] = static_cast<uint32_t>(slot);
       }
-      cell.sum[0] += p.x();
-      cell.sum[1] += p.y();
-      cell.sum[2] += p.z();
-      Vec3f n = Vec3f::Zero();
-      if (with_normals && normal_at(depth, rays, settings.labels, u, v, z, settings.normals, n)) {
-        cell.normal_sum[0] += n.x();
-        cell.normal_sum[1] += n.y();
-        cell.normal_sum[2] += n.z();
-      }
-      ++cell.count;
+      last = VoxelScratch::RecentKey{key, slot};
+      recent = last;
     }
+    VoxelScratch::Cell& cell = scratch.cells[last.slot];
+    cell.sum[0] += p.x();
+    cell.sum[1] += p.y();
+    cell.sum[2] += p.z();
+    Vec3f n = Vec3f::Zero();
+    if (normal_at(in.depth, in.table, in.rays, s.u, s.v, depth_m, in.settings.normals, n)) {
+      cell.normal_sum[0] += n.x();
+      cell.normal_sum[1] += n.y();
+      cell.normal_sum[2] += n.z();
+    }
+    ++cell.count;
   }
-  return true;
 }
 
-void clear(VoxelScratch& scratch) {
-  for (VoxelScratch::Cell& cell : scratch.cells) cell.key = kEmptyKey;
+// The one scan of the image: the eligible pixels of each label, in scan order.
+void gather(const DepthView& depth, Span<const PixelLabel> labels, const RayTable& rays, const DepthTable& table,
+            const Vec3f* roi_centre_m, float roi_radius_m, VoxelScratch& scratch, SampleRun& dynamic_run,
+            SampleRun& static_run) {
+  const float roi2 = roi_radius_m * roi_radius_m;
+  Sample* samples = scratch.samples.data();
+  size_t dynamic_end = 0;
+  size_t static_begin = scratch.samples.size();
+  for (int v = 0; v < depth.height; ++v) {
+    const uint16_t* row = depth.counts + static_cast<size_t>(v) * depth.stride;
+    const size_t row_start = static_cast<size_t>(v) * static_cast<size_t>(depth.width);
+    for (int u = 0; u < depth.width; ++u) {
+      const size_t pixel = row_start + static_cast<size_t>(u);
+      const PixelLabel label = labels[pixel];
+      if (label != PixelLabel::kDynamic && label != PixelLabel::kStatic) continue;
+      const float z = table.metres(row[u]);
+      if (z <= 0.0f) continue;
+      if (roi_centre_m != nullptr && (rays.point(pixel, z) - *roi_centre_m).squaredNorm() > roi2) continue;
+      const Sample s{static_cast<uint16_t>(u), static_cast<uint16_t>(v)};
+      if (label == PixelLabel::kDynamic) {
+        samples[dynamic_end++] = s;
+      } else {
+        samples[--static_begin] = s;
+      }
+    }
+  }
+  dynamic_run = SampleRun{samples, 1, dynamic_end, 1};
+  static_run = SampleRun{samples + scratch.samples.size() - 1, -1, scratch.samples.size() - static_begin, 0};
 }
 
 }  // namespace
@@ -70,68 +178,59 @@ void FrameCloud::reserve(Arena& arena, size_t capacity) {
   count = 0;
 }
 
-void VoxelScratch::reserve(Arena& arena, size_t cloud_capacity) {
+void VoxelScratch::reserve(Arena& arena, size_t cloud_capacity, size_t pixel_count) {
   cells = arena.allocate<Cell>(next_power_of_two(cloud_capacity + cloud_capacity / 3 + 1));
   insertion_order = arena.allocate<uint32_t>(cloud_capacity);
+  recent = arena.allocate<RecentKey>(kRecentKeys);
+  samples = arena.allocate<Sample>(pixel_count);
 }
 
 void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
-                       const RayTable& rays, const Vec3f* roi_centre_m,
+                       const RayTable& rays, const DepthTable& table, const Vec3f* roi_centre_m,
                        const CloudSettings& settings, VoxelScratch& scratch, FrameCloud& out) {
   const size_t capacity = std::min(out.capacity(), scratch.insertion_order.size());
-  // The dynamic points first, at the fine edge: they carry the motion. They may
-  // take at most half the capacity before their edge grows too. The first
-  // attempt makes the normals; coarser edges are tried without them, and the
-  // table is then made once more, with normals, at the edges found. The result
-  // is that of making every attempt with normals.
-  float dynamic_voxel_m = settings.voxel_m;
-  float static_voxel_m = settings.voxel_m;
-  size_t cell_count = 0;
-  clear(scratch);
-  bool fits = voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kDynamic, dynamic_voxel_m, settings,
-                       capacity / 2, true, scratch, cell_count);
-  bool table_final = fits;  // the table holds the dynamic pass, with normals, at the final edge
-  for (int step = 1; step <= settings.max_coarsening && !fits; ++step) {
-    dynamic_voxel_m *= settings.coarsening_factor;
-    clear(scratch);
-    cell_count = 0;
-    fits = voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kDynamic, dynamic_voxel_m, settings,
-                    capacity / 2, false, scratch, cell_count);
-  }
-  const size_t dynamic_cells = cell_count;
-  // The static points into what is left, coarsened as needed. A trial counts
-  // the static cells on their own, after the dynamic ones (the two never share
-  // a key).
-  bool static_fits = false;
-  int step = 0;
-  if (table_final) {
-    static_fits = voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kStatic, static_voxel_m, settings,
-                           capacity, true, scratch, cell_count);
-    table_final = static_fits;
-    step = 1;
-  }
-  for (; step <= settings.max_coarsening && !static_fits; ++step) {
-    if (step > 0) static_voxel_m *= settings.coarsening_factor;
-    clear(scratch);
-    size_t static_cells = dynamic_cells;
-    static_fits = voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kStatic, static_voxel_m, settings,
-                           capacity, false, scratch, static_cells);
-  }
-  if (!table_final) {
-    clear(scratch);
-    cell_count = 0;
-    voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kDynamic, dynamic_voxel_m, settings, capacity / 2,
-             true, scratch, cell_count);
-    voxelise(depth, labels, rays, roi_centre_m, PixelLabel::kStatic, static_voxel_m, settings, capacity, true,
-             scratch, cell_count);
-  }
-  fits = fits && static_fits;
-  const float voxel_m = static_voxel_m;
-  out.dynamic_voxel_m = dynamic_voxel_m;
-  out.truncated = !fits;
-  out.voxel_m = voxel_m;
-  out.count = cell_count;
+  const size_t pixels = static_cast<size_t>(depth.width) * static_cast<size_t>(depth.height);
+  out.count = 0;
   out.dynamic_count = 0;
+  out.voxel_m = settings.voxel_m;
+  out.dynamic_voxel_m = settings.voxel_m;
+  if (scratch.samples.size() < pixels || labels.size() < pixels) {
+    out.truncated = true;  // scratch not reserved for this image: no cloud rather than a partial scan
+    out.tree.build(out.positions_m.data(), 0, out.tree_order, out.tree_nodes);
+    return;
+  }
+  for (VoxelScratch::Cell& cell : scratch.cells) cell.key = kEmptyKey;
+  SampleRun dynamic_run;
+  SampleRun static_run;
+  gather(depth, labels, rays, table, roi_centre_m, settings.roi_radius_m, scratch, dynamic_run, static_run);
+  const FrameInputs in{depth, rays, table, settings};
+  // The dynamic points first, at the fine edge: they carry the motion. They may
+  // take at most half the capacity before their edge grows too (at most
+  // max_coarsening times; the last edge stays even if it does not fit).
+  const size_t dynamic_limit = capacity / 2;
+  float dynamic_voxel_m = settings.voxel_m;
+  bool dynamic_fits = run_fits(dynamic_run, in, dynamic_voxel_m, 0, dynamic_limit, scratch);
+  for (int step = 1; step <= settings.max_coarsening && !dynamic_fits; ++step) {
+    dynamic_voxel_m *= settings.coarsening_factor;
+    dynamic_fits = run_fits(dynamic_run, in, dynamic_voxel_m, 0, dynamic_limit, scratch);
+  }
+  // The cells the dynamic pass makes: all of them, or the limit where it stops.
+  size_t cell_count = 0;
+  add_run(dynamic_run, in, dynamic_voxel_m, dynamic_limit, scratch, cell_count);
+  // The static points into what is left, coarsened the same way. A trial
+  // counts the static cells on their own, after the dynamic ones (the two
+  // never share a key).
+  float static_voxel_m = settings.voxel_m;
+  bool static_fits = run_fits(static_run, in, static_voxel_m, cell_count, capacity, scratch);
+  for (int step = 1; step <= settings.max_coarsening && !static_fits; ++step) {
+    static_voxel_m *= settings.coarsening_factor;
+    static_fits = run_fits(static_run, in, static_voxel_m, cell_count, capacity, scratch);
+  }
+  add_run(static_run, in, static_voxel_m, capacity, scratch, cell_count);
+  out.dynamic_voxel_m = dynamic_voxel_m;
+  out.truncated = !(dynamic_fits && static_fits);
+  out.voxel_m = static_voxel_m;
+  out.count = cell_count;
   for (size_t k = 0; k < cell_count; ++k) {
     const VoxelScratch::Cell& cell = scratch.cells[scratch.insertion_order[k]];
     const float inverse_count = 1.0f / static_cast<float>(cell.count);
@@ -140,7 +239,7 @@ void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
     const float length = normal_sum.norm();
     out.normals[k] = length > 1e-6f ? Vec3f(normal_sum / length) : Vec3f::Zero();
     out.pixels[k] = cell.pixel;
-    const bool dynamic = (cell.key >> 60) & 1;  // the tag of voxelise()
+    const bool dynamic = (cell.key >> 60) & 1;  // the tag of voxel_key()
     out.labels[k] = dynamic ? PixelLabel::kDynamic : PixelLabel::kStatic;
     if (dynamic) ++out.dynamic_count;
   }

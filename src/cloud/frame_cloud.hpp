@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "cloud/depth_table.hpp"
 #include "cloud/image_view.hpp"
 #include "cloud/kd_tree.hpp"
 #include "cloud/labels.hpp"
@@ -50,7 +51,9 @@ struct FrameCloud {
 };
 
 // Scratch of the voxeliser: an open-addressing table (a power of two, at most
-// 3/4 full at the cloud capacity).
+// 3/4 full at the cloud capacity) and the frame's eligible pixels (valid depth,
+// labelled static or dynamic, within the region of interest), gathered in one
+// scan so that the coarsening trials and the final pass visit only those.
 struct VoxelScratch {
   struct Cell {
     int64_t key;
@@ -59,16 +62,33 @@ struct VoxelScratch {
     uint32_t count;
     uint32_t pixel;
   };
+  struct Sample {  // its depth is read again from the image (4 bytes a pixel, not 8)
+    uint16_t u;    // the image is at most 16384 px a side (checked at create)
+    uint16_t v;
+  };
+  // A key known to be in the table and its slot; a pass remembers the last
+  // key of each image column here (the pixel above mostly shares its voxel).
+  struct RecentKey {
+    int64_t key;
+    size_t slot;
+  };
+  static constexpr size_t kRecentKeys = 1024;  // a power of two: columns u mod 1024
   Span<Cell> cells;
   Span<uint32_t> insertion_order;  // cell indices in first-seen order
-  void reserve(Arena& arena, size_t cloud_capacity);
+  Span<RecentKey> recent;          // kRecentKeys entries
+  // pixel_count entries: the dynamic samples from the front, the static ones
+  // from the back (both in scan order when read toward the middle).
+  Span<Sample> samples;
+  void reserve(Arena& arena, size_t cloud_capacity, size_t pixel_count);
 };
 
 // Builds out from the frame's depth and labels (from label_pixels). With
-// roi_centre_m == nullptr every valid non-person pixel counts. Deterministic;
-// no allocation.
+// roi_centre_m == nullptr every valid non-person pixel counts. table converts
+// depth's counts (built for depth.unit_m and settings.labels); scratch was
+// reserved for at least depth.width * depth.height pixels (else the cloud is
+// left empty and marked truncated). Deterministic; no allocation.
 void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
-                       const RayTable& rays, const Vec3f* roi_centre_m,
+                       const RayTable& rays, const DepthTable& table, const Vec3f* roi_centre_m,
                        const CloudSettings& settings, VoxelScratch& scratch, FrameCloud& out);
 
 }  // namespace artseg::cloud

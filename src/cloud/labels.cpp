@@ -2,16 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "cloud/depth_noise.hpp"
+#include "cloud/depth_table.hpp"
 
 namespace artseg::cloud {
 
-void dilate_mask(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<uint8_t> out) {
+namespace {
+
+// Above this radius the running count (O(1) a pixel) beats ORing the window's
+// 2r + 1 shifted rows (O(r) a pixel, but branch-free and vectorised).
+constexpr int kMaxOrRadiusPx = 16;
+
+// The running-count form: rows, then columns of the row result.
+void dilate_by_counting(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<uint8_t> out) {
   const int w = mask.width;
   const int h = mask.height;
   const auto at = [w](int u, int v) { return static_cast<size_t>(v) * static_cast<size_t>(w) + static_cast<size_t>(u); };
-  // Rows: a running count of set pixels in the window [u - r, u + r].
   for (int v = 0; v < h; ++v) {
     int count = 0;
     for (int u = 0; u < std::min(radius_px, w); ++u) count += mask.at(u, v) ? 1 : 0;
@@ -21,7 +29,6 @@ void dilate_mask(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<u
       temp[at(u, v)] = count > 0 ? 1 : 0;
     }
   }
-  // Columns of the row result.
   for (int u = 0; u < w; ++u) {
     int count = 0;
     for (int v = 0; v < std::min(radius_px, h); ++v) count += temp[at(u, v)];
@@ -33,35 +40,90 @@ void dilate_mask(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<u
   }
 }
 
+// dst[i] |= src[i] for i < n, eight bytes at a time.
+void or_into(uint8_t* dst, const uint8_t* src, size_t n) {
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    uint64_t a = 0;
+    uint64_t b = 0;
+    std::memcpy(&a, dst + i, 8);
+    std::memcpy(&b, src + i, 8);
+    a |= b;
+    std::memcpy(dst + i, &a, 8);
+  }
+  for (; i < n; ++i) dst[i] = static_cast<uint8_t>(dst[i] | src[i]);
+}
+
+// The OR form: the mask as 0/1 rows (in out), each row ORed with its shifted
+// copies (into temp), then each output row the OR of the rows around it.
+void dilate_by_or(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<uint8_t> out) {
+  const int w = mask.width;
+  const int h = mask.height;
+  const auto width = static_cast<size_t>(w);
+  for (int v = 0; v < h; ++v) {
+    const uint8_t* in_row = mask.values + static_cast<size_t>(v) * mask.stride;
+    uint8_t* row = out.data() + static_cast<size_t>(v) * width;
+    for (size_t u = 0; u < width; ++u) row[u] = in_row[u] != 0 ? 1 : 0;
+  }
+  const auto reach = static_cast<size_t>(std::min(radius_px, w - 1));
+  for (int v = 0; v < h; ++v) {
+    const uint8_t* src = out.data() + static_cast<size_t>(v) * width;
+    uint8_t* row = temp.data() + static_cast<size_t>(v) * width;
+    std::memcpy(row, src, width);
+    for (size_t d = 1; d <= reach; ++d) {
+      or_into(row, src + d, width - d);  // the pixel d to the right
+      or_into(row + d, src, width - d);  // ... and to the left
+    }
+  }
+  for (int v = 0; v < h; ++v) {
+    uint8_t* row = out.data() + static_cast<size_t>(v) * width;
+    const int y_low = std::max(0, v - radius_px);
+    const int y_high = std::min(h - 1, v + radius_px);
+    std::memcpy(row, temp.data() + static_cast<size_t>(y_low) * width, width);
+    for (int y = y_low + 1; y <= y_high; ++y) or_into(row, temp.data() + static_cast<size_t>(y) * width, width);
+  }
+}
+
+}  // namespace
+
+void dilate_mask(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<uint8_t> out) {
+  if (mask.width <= 0 || mask.height <= 0) return;
+  if (radius_px <= kMaxOrRadiusPx) {
+    dilate_by_or(mask, std::max(0, radius_px), temp, out);
+  } else {
+    dilate_by_counting(mask, radius_px, temp, out);
+  }
+}
+
 namespace {
 
 // True when some background pixel within the search window has a depth within
 // threshold of z (the centre first: the common case costs one comparison).
-bool matches_background(const DepthView& background, int u, int v, float z, double threshold,
-                        const LabelSettings& settings) {
+template <typename BackgroundAt>
+bool matches_background(const BackgroundAt& background_at, int width, int height, int u, int v, float z,
+                        double threshold, const LabelSettings& settings) {
   const auto near = [&](int x, int y) {
-    const float z_bg = depth_or_zero_m(background.at(x, y), background.unit_m, settings);
+    const float z_bg = background_at(x, y);
     return z_bg > 0.0f && std::abs(static_cast<double>(z - z_bg)) <= threshold;
   };
   if (near(u, v)) return true;
   const int r = settings.static_search_px;
-  for (int y = std::max(0, v - r); y <= std::min(background.height - 1, v + r); ++y) {
-    for (int x = std::max(0, u - r); x <= std::min(background.width - 1, u + r); ++x) {
+  for (int y = std::max(0, v - r); y <= std::min(height - 1, v + r); ++y) {
+    for (int x = std::max(0, u - r); x <= std::min(width - 1, u + r); ++x) {
       if (near(x, y)) return true;
     }
   }
   return false;
 }
 
-}  // namespace
-
-void label_pixels(const DepthView& frame, const DepthView& background, const MaskView& person,
-                  const LabelSettings& settings, Span<uint8_t> scratch,
-                  Span<PixelLabel> labels_out) {
-  const int w = frame.width;
-  const int h = frame.height;
+// The one implementation of both forms: frame_at / background_at(u, v) give
+// the valid depth in metres, or 0.
+template <typename FrameAt, typename BackgroundAt>
+void label_with(const FrameAt& frame_at, const BackgroundAt& background_at, int w, int h,
+                const MaskView& person, const LabelSettings& settings, Span<uint8_t> scratch,
+                Span<PixelLabel> labels_out) {
   const size_t pixels = static_cast<size_t>(w) * static_cast<size_t>(h);
-  bool have_person = person.present();
+  const bool have_person = person.present();
   if (have_person) {
     Span<uint8_t> grown = scratch;
     // The dilation needs a second buffer: use the label storage as temp.
@@ -71,21 +133,48 @@ void label_pixels(const DepthView& frame, const DepthView& background, const Mas
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const size_t k = static_cast<size_t>(v) * static_cast<size_t>(w) + static_cast<size_t>(u);
-      const float z = depth_or_zero_m(frame.at(u, v), frame.unit_m, settings);
+      const float z = frame_at(u, v);
       PixelLabel label = PixelLabel::kInvalid;
       if (z > 0.0f) {
         if (have_person && scratch[k] != 0) {
           label = PixelLabel::kPerson;
         } else {
-          const double threshold =
-              static_threshold_m(z, settings.static_min_threshold_m, settings.static_sigma_factor);
-          label = matches_background(background, u, v, z, threshold, settings) ? PixelLabel::kStatic
-                                                                               : PixelLabel::kDynamic;
+          // The threshold is at least static_min_threshold_m: a centre match
+          // within that needs no noise model (the common, static case).
+          const float z_bg = background_at(u, v);
+          if (z_bg > 0.0f && std::abs(static_cast<double>(z - z_bg)) <= settings.static_min_threshold_m) {
+            label = PixelLabel::kStatic;
+          } else {
+            const double threshold =
+                static_threshold_m(z, settings.static_min_threshold_m, settings.static_sigma_factor);
+            label = matches_background(background_at, w, h, u, v, z, threshold, settings) ? PixelLabel::kStatic
+                                                                                           : PixelLabel::kDynamic;
+          }
         }
       }
       labels_out[k] = label;
     }
   }
+}
+
+}  // namespace
+
+void label_pixels(const DepthView& frame, const DepthView& background, const MaskView& person,
+                  const LabelSettings& settings, Span<uint8_t> scratch,
+                  Span<PixelLabel> labels_out) {
+  const auto frame_at = [&](int u, int v) { return depth_or_zero_m(frame.at(u, v), frame.unit_m, settings); };
+  const auto background_at = [&](int u, int v) {
+    return depth_or_zero_m(background.at(u, v), background.unit_m, settings);
+  };
+  label_with(frame_at, background_at, frame.width, frame.height, person, settings, scratch, labels_out);
+}
+
+void label_pixels(const DepthView& frame, const DepthView& background, const MaskView& person,
+                  const DepthTable& table, const LabelSettings& settings, Span<uint8_t> scratch,
+                  Span<PixelLabel> labels_out) {
+  const auto frame_at = [&](int u, int v) { return table.metres(frame.at(u, v)); };
+  const auto background_at = [&](int u, int v) { return table.metres(background.at(u, v)); };
+  label_with(frame_at, background_at, frame.width, frame.height, person, settings, scratch, labels_out);
 }
 
 }  // namespace artseg::cloud

@@ -37,7 +37,14 @@ void label_pixels(const DepthView& frame, const DepthView& background, const Mas
                   const LabelSettings& settings, Span<uint8_t> scratch,
                   Span<PixelLabel> labels_out);
 
-// A box dilation of mask (non-zero = set) by radius_px, separable: out and
+class DepthTable;
+// The same labels, bit for bit, with both images' counts converted by a table
+// built for their unit_m and settings' range (the push path's form).
+void label_pixels(const DepthView& frame, const DepthView& background, const MaskView& person,
+                  const DepthTable& table, const LabelSettings& settings, Span<uint8_t> scratch,
+                  Span<PixelLabel> labels_out);
+
+// A box dilation of mask (non-zero = set) by radius_px (< 0 counts as 0), separable: out and
 // temp hold width * height entries.
 void dilate_mask(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<uint8_t> out);
 

@@ -3,6 +3,9 @@
 // over 10 px and skip depth jumps larger than 0.1 z), turned toward the camera.
 #pragma once
 
+#include <cmath>
+
+#include "cloud/depth_table.hpp"
 #include "cloud/image_view.hpp"
 #include "cloud/labels.hpp"
 #include "cloud/ray_table.hpp"
@@ -20,4 +23,75 @@ struct NormalSettings {
 bool normal_at(const DepthView& depth, const RayTable& rays, const LabelSettings& range, int u,
                int v, float z_m, const NormalSettings& settings, Vec3f& normal_out);
 
+// The same normal, bit for bit, with the counts converted by a table built
+// for depth.unit_m and the same range (the push path's form).
+bool normal_at(const DepthView& depth, const DepthTable& table, const RayTable& rays, int u, int v,
+               float z_m, const NormalSettings& settings, Vec3f& normal_out);
+
+namespace detail {
+
+// The per-pixel helpers below are called several times per normal on the
+// push path: inline them (GCC's -O2 heuristics would not).
+#if defined(__GNUC__)
+#define ARTSEG_NORMAL_INLINE __attribute__((always_inline))
+#else
+#define ARTSEG_NORMAL_INLINE
+#endif
+
+// The one implementation of both forms: depth_at(u, v) is the valid depth of
+// an in-image pixel in metres, or 0.
+template <typename DepthAt>
+bool normal_from(const DepthAt& depth_at, int width, int height, const RayTable& rays, int u, int v,
+                 float z_m, const NormalSettings& settings, Vec3f& normal_out) {
+  const float max_change_m = static_cast<float>(settings.max_depth_change_factor) * z_m;
+  const auto at = [width](int x, int y) ARTSEG_NORMAL_INLINE {
+    return static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
+  };
+  // The 3D point at (x, y) when its depth is valid and within max_change of z_m.
+  const auto neighbour = [&](int x, int y, Vec3f& out) ARTSEG_NORMAL_INLINE {
+    if (x < 0 || y < 0 || x >= width || y >= height) return false;
+    const float z = depth_at(x, y);
+    if (z <= 0.0f || std::abs(z - z_m) > max_change_m) return false;
+    out = rays.point(at(x, y), z);
+    return true;
+  };
+  const Vec3f centre = rays.point(at(u, v), z_m);
+  // The difference along one image axis: central where both sides are valid, one-sided otherwise.
+  const auto axis_difference = [&](int du, int dv, Vec3f& out) ARTSEG_NORMAL_INLINE {
+    Vec3f plus = Vec3f::Zero();
+    Vec3f minus = Vec3f::Zero();
+    const bool has_plus = neighbour(u + du, v + dv, plus);
+    const bool has_minus = neighbour(u - du, v - dv, minus);
+    if (has_plus && has_minus) {
+      out = plus - minus;
+    } else if (has_plus) {
+      out = plus - centre;
+    } else if (has_minus) {
+      out = centre - minus;
+    } else {
+      return false;
+    }
+    return true;
+  };
+  for (int half = settings.half_window_px; half >= 1; half = half / 2) {
+    Vec3f du_vec = Vec3f::Zero();
+    Vec3f dv_vec = Vec3f::Zero();
+    if (axis_difference(half, 0, du_vec) && axis_difference(0, half, dv_vec)) {
+      Vec3f n = du_vec.cross(dv_vec);
+      const float length = n.norm();
+      if (length > 0.0f && std::isfinite(length)) {
+        n /= length;
+        if (n.dot(centre) > 0.0f) n = -n;  // toward the camera
+        normal_out = n;
+        return true;
+      }
+    }
+    if (half == 1) break;
+  }
+  return false;
+}
+
+#undef ARTSEG_NORMAL_INLINE
+
+}  // namespace detail
 }  // namespace artseg::cloud

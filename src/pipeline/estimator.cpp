@@ -94,7 +94,10 @@ Estimator::Estimator(const EstimatorSettings& settings, const geometry::PinholeC
       policy_(settings.max_frames),
       hand_gate_(settings.hand_jump_gate_m) {
   layout(arena_);
-  if (!arena_.measuring() && !arena_.exhausted()) rays_.build(camera_, ray_storage_);
+  if (!arena_.measuring() && !arena_.exhausted()) {
+    rays_.build(camera_, ray_storage_);
+    depth_table_.build(depth_unit_m_, settings_.cloud.labels, depth_table_storage_);
+  }
 }
 
 size_t Estimator::pixel_count() const {
@@ -105,6 +108,7 @@ void Estimator::layout(Arena& arena) {
   const size_t pixels = pixel_count();
   const size_t capacity = settings_.max_points_per_frame;
   ray_storage_ = arena.allocate<cloud::Vec2f>(pixels);
+  depth_table_storage_ = arena.allocate<float>(cloud::DepthTable::kEntries);
   background_depth_ = arena.allocate<uint16_t>(pixels);
   // The background is where the part is segmented: it gets more points.
   const size_t background_capacity = settings_.background_capacity_factor * capacity;
@@ -120,7 +124,7 @@ void Estimator::layout(Arena& arena) {
   labels_ = arena.allocate<cloud::PixelLabel>(pixels);
   pixel_scratch_ = arena.allocate<uint8_t>(pixels);
   person_scratch_ = arena.allocate<uint8_t>(pixels);
-  voxels_.reserve(arena, background_capacity);
+  voxels_.reserve(arena, background_capacity, pixels);
   fit_scratch_ = arena.allocate<unsigned char>(fit::track_fit_scratch_bytes(settings_.max_frame_records));
   fit_points_ = arena.allocate<Vec3>(settings_.max_frame_records);
   fit_states_ = arena.allocate<double>(settings_.max_frame_records);
@@ -193,11 +197,11 @@ void Estimator::build_cloud(const cloud::DepthView& depth, const cloud::MaskView
                             const cloud::Vec3f* roi_centre, cloud::FrameCloud& out) {
   const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
   const double start = clock_.now();
-  cloud::label_pixels(depth, background, person, settings_.cloud.labels, pixel_scratch_, labels_);
+  cloud::label_pixels(depth, background, person, depth_table_, settings_.cloud.labels, pixel_scratch_, labels_);
   push_timing_.push_labels_ms += elapsed_ms(clock_, start);
   const double cloud_start = clock_.now();
   cloud::build_frame_cloud(depth, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
-                           roi_centre, settings_.cloud, voxels_, out);
+                           depth_table_, roi_centre, settings_.cloud, voxels_, out);
   push_timing_.push_cloud_ms += elapsed_ms(clock_, cloud_start);
 }
 

@@ -12,6 +12,7 @@
 #include "artseg/artseg.h"
 #include "align/joint_estimate.hpp"
 #include "buffer/coverage_policy.hpp"
+#include "cloud/depth_table.hpp"
 #include "cloud/frame_cloud.hpp"
 #include "cloud/ray_table.hpp"
 #include "fit/track_fit.hpp"
@@ -105,6 +106,8 @@ class Estimator {
 
   Span<cloud::Vec2f> ray_storage_;
   cloud::RayTable rays_;
+  Span<float> depth_table_storage_;
+  cloud::DepthTable depth_table_;  // count -> metres of depth_unit_m_ and settings_.cloud.labels
   // Background.
   Span<uint16_t> background_depth_;
   cloud::FrameCloud background_cloud_;

@@ -24,7 +24,9 @@ struct Fixture {
   std::vector<PixelLabel> labels = std::vector<PixelLabel>(kW * kH);
   std::vector<uint8_t> scratch = std::vector<uint8_t>(kW * kH);
   std::vector<Vec2f> ray_storage = std::vector<Vec2f>(kW * kH);
+  std::vector<float> depth_storage = std::vector<float>(DepthTable::kEntries);
   RayTable rays;
+  DepthTable depth_table;
   std::vector<unsigned char> memory;
   FrameCloud cloud;
   VoxelScratch voxels;
@@ -32,21 +34,22 @@ struct Fixture {
     for (int v = 50; v < 70; ++v)
       for (int u = 70; u < 90; ++u) depth[static_cast<size_t>(v * kW + u)] = 1900;
     rays.build(camera(), Span<Vec2f>(ray_storage.data(), ray_storage.size()));
+    depth_table.build(0.001, LabelSettings{}, Span<float>(depth_storage.data(), depth_storage.size()));
     label_pixels(view(), DepthView{background.data(), kW, kH, kW, 0.001}, MaskView{},
                  LabelSettings{}, Span<uint8_t>(scratch.data(), scratch.size()),
                  Span<PixelLabel>(labels.data(), labels.size()));
     Arena measure;
     cloud.reserve(measure, capacity);
-    voxels.reserve(measure, capacity);
+    voxels.reserve(measure, capacity, kW * kH);
     memory.resize(measure.used());
     Arena arena(memory.data(), memory.size());
     cloud.reserve(arena, capacity);
-    voxels.reserve(arena, capacity);
+    voxels.reserve(arena, capacity, kW * kH);
     REQUIRE_FALSE(arena.exhausted());
   }
   DepthView view() const { return DepthView{depth.data(), kW, kH, kW, 0.001}; }
   void build(const Vec3f* roi, const CloudSettings& settings) {
-    build_frame_cloud(view(), Span<const PixelLabel>(labels.data(), labels.size()), rays, roi,
+    build_frame_cloud(view(), Span<const PixelLabel>(labels.data(), labels.size()), rays, depth_table, roi,
                       settings, voxels, cloud);
   }
 };

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -38,22 +39,27 @@ TEST_CASE("the static threshold is the authors' 20 mm, growing with the noise mo
 
 TEST_CASE("dilate_mask equals the brute-force box dilation") {
   std::mt19937_64 rng(4);
-  std::vector<uint8_t> mask(kW * kH, 0);
-  for (int k = 0; k < 25; ++k) mask[static_cast<size_t>(rng() % mask.size())] = 255;
-  for (int radius : {0, 1, 4}) {
-    std::vector<uint8_t> temp(mask.size()), out(mask.size());
-    dilate_mask(MaskView{mask.data(), kW, kH, kW}, radius, Span<uint8_t>(temp.data(), temp.size()),
+  // Rows padded beyond the width (the padding set: it must not leak in).
+  constexpr size_t kStride = kW + 3;
+  std::vector<uint8_t> mask(kStride * kH, 0);
+  for (size_t v = 0; v < kH; ++v)
+    for (size_t u = kW; u < kStride; ++u) mask[v * kStride + u] = 1;
+  for (int k = 0; k < 25; ++k) mask[static_cast<size_t>(rng() % kH) * kStride + static_cast<size_t>(rng() % kW)] = 255;
+  // Both forms (OR of shifted rows up to 16 px, running counts above) and a
+  // radius beyond the image.
+  for (int radius : {0, 1, 4, 7, 16, 17, 40, 500}) {
+    std::vector<uint8_t> temp(kW * kH), out(kW * kH);
+    dilate_mask(MaskView{mask.data(), kW, kH, kStride}, radius, Span<uint8_t>(temp.data(), temp.size()),
                 Span<uint8_t>(out.data(), out.size()));
     for (int v = 0; v < kH; ++v) {
       for (int u = 0; u < kW; ++u) {
         bool expected = false;
-        for (int dv = -radius; dv <= radius; ++dv) {
-          for (int du = -radius; du <= radius; ++du) {
-            const int x = u + du, y = v + dv;
-            if (x >= 0 && y >= 0 && x < kW && y < kH && mask[at(x, y)]) expected = true;
+        for (int y = std::max(0, v - radius); y <= std::min(kH - 1, v + radius); ++y) {
+          for (int x = std::max(0, u - radius); x <= std::min(kW - 1, u + radius); ++x) {
+            if (mask[static_cast<size_t>(y) * kStride + static_cast<size_t>(x)]) expected = true;
           }
         }
-        REQUIRE((out[at(u, v)] != 0) == expected);
+        REQUIRE(out[at(u, v)] == (expected ? 1 : 0));
       }
     }
   }

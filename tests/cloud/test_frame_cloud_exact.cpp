@@ -1,0 +1,246 @@
+// build_frame_cloud (one gathering scan, trials over the gathered pixels,
+// depth table) against the obvious reference (every attempt a full rescan
+// with depth_or_zero_m and legacy normals): bit-identical clouds on
+// constructed images that force coarsening and truncation, with and without
+// the region of interest, with holes and out-of-range depth, row padding.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "cloud/depth_table.hpp"
+#include "cloud/frame_cloud.hpp"
+#include "cloud/normals.hpp"
+#include "reference_frame_cloud.hpp"
+#include "support/random.hpp"
+#include "support/test_camera.hpp"
+
+using artseg::Arena;
+using artseg::Span;
+using namespace artseg::cloud;
+
+namespace {
+
+constexpr int kW = 96;
+constexpr int kH = 72;
+constexpr size_t kStride = kW + 7;  // padded rows
+constexpr double kUnitM = 0.001;
+
+// A slanted wall with boxes (moved in the frame), noise, holes (0), counts
+// nearer than the range (100 = 0.1 m) and beyond it (60000 = 60 m), and
+// garbage in the row padding.
+struct Images {
+  std::vector<uint16_t> frame = std::vector<uint16_t>(kStride * kH, 0);
+  std::vector<uint16_t> background = std::vector<uint16_t>(kStride * kH, 0);
+  std::vector<uint8_t> person = std::vector<uint8_t>(kStride * kH, 0);
+  explicit Images(uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    artseg::test::Normal noise(0.0, 3.0);
+    artseg::test::UniformInt<int> any(0, 999);
+    for (int v = 0; v < kH; ++v) {
+      for (int u = 0; u < kW; ++u) {
+        const size_t k = static_cast<size_t>(v) * kStride + static_cast<size_t>(u);
+        const double wall = 1800.0 + 6.0 * u + 2.0 * v;
+        double bg = wall;
+        double fr = wall;
+        if (u >= 20 && u < 45 && v >= 15 && v < 40) bg = wall - 250.0;  // a box in the background
+        if (u >= 24 && u < 49 && v >= 17 && v < 42) fr = wall - 250.0;  // ... moved in the frame
+        if (u >= 60 && u < 80 && v >= 40 && v < 65) fr = wall - 600.0 + 9.0 * (u - 60);  // a new, tilted part
+        background[k] = static_cast<uint16_t>(bg + noise(rng));
+        frame[k] = static_cast<uint16_t>(fr + noise(rng));
+        const int r = any(rng);
+        if (r < 30) frame[k] = 0;
+        else if (r < 40) frame[k] = 100;
+        else if (r < 50) frame[k] = 60000;
+        if (any(rng) < 20) background[k] = 0;
+        if (u >= 5 && u < 14 && v >= 30 && v < 60) person[k] = 1;
+      }
+      for (size_t u = kW; u < kStride; ++u) {
+        frame[static_cast<size_t>(v) * kStride + u] = 777;
+        background[static_cast<size_t>(v) * kStride + u] = 777;
+        person[static_cast<size_t>(v) * kStride + u] = 1;
+      }
+    }
+  }
+  DepthView frame_view() const { return DepthView{frame.data(), kW, kH, kStride, kUnitM}; }
+  DepthView background_view() const { return DepthView{background.data(), kW, kH, kStride, kUnitM}; }
+  MaskView person_view() const { return MaskView{person.data(), kW, kH, kStride}; }
+};
+
+struct Tables {
+  std::vector<Vec2f> ray_storage = std::vector<Vec2f>(static_cast<size_t>(kW * kH));
+  std::vector<float> depth_storage = std::vector<float>(DepthTable::kEntries);
+  RayTable rays;
+  DepthTable depth;
+  explicit Tables(const LabelSettings& range) {
+    rays.build(artseg::test::centred_camera(kW, kH, 80.0), Span<Vec2f>(ray_storage.data(), ray_storage.size()));
+    depth.build(kUnitM, range, Span<float>(depth_storage.data(), depth_storage.size()));
+  }
+};
+
+template <typename T>
+bool same_bits(const T* a, const T* b, size_t n) {
+  return n == 0 || std::memcmp(a, b, n * sizeof(T)) == 0;
+}
+
+struct Coverage {
+  int dynamic_coarsened = 0;
+  int static_coarsened = 0;
+  int truncated = 0;
+  int whole = 0;
+};
+
+// Builds the cloud both ways and requires every field bit-identical.
+void check_against_reference(const DepthView& depth, const std::vector<PixelLabel>& labels, const Tables& tables,
+                             const Vec3f* roi, const CloudSettings& settings, size_t capacity, Coverage& coverage) {
+  const size_t pixels = static_cast<size_t>(kW * kH);
+  Arena measure;
+  FrameCloud cloud;
+  VoxelScratch scratch;
+  cloud.reserve(measure, capacity);
+  scratch.reserve(measure, capacity, pixels);
+  std::vector<unsigned char> memory(measure.high_water());
+  Arena arena(memory.data(), memory.size());
+  cloud.reserve(arena, capacity);
+  scratch.reserve(arena, capacity, pixels);
+  REQUIRE_FALSE(arena.exhausted());
+  // Stale scratch from an earlier, different build must not leak in.
+  build_frame_cloud(depth, Span<const PixelLabel>(labels.data(), labels.size()), tables.rays, tables.depth, nullptr,
+                    CloudSettings{}, scratch, cloud);
+  build_frame_cloud(depth, Span<const PixelLabel>(labels.data(), labels.size()), tables.rays, tables.depth, roi,
+                    settings, scratch, cloud);
+  const artseg::test::ReferenceCloud expected =
+      artseg::test::reference_frame_cloud(depth, labels, tables.rays, roi, settings, capacity);
+  REQUIRE(cloud.count == expected.positions_m.size());
+  CHECK(cloud.dynamic_count == expected.dynamic_count);
+  CHECK(cloud.truncated == expected.truncated);
+  CHECK(same_bits(&cloud.voxel_m, &expected.voxel_m, 1));
+  CHECK(same_bits(&cloud.dynamic_voxel_m, &expected.dynamic_voxel_m, 1));
+  CHECK(same_bits(cloud.positions_m.data(), expected.positions_m.data(), cloud.count));
+  CHECK(same_bits(cloud.normals.data(), expected.normals.data(), cloud.count));
+  CHECK(same_bits(cloud.pixels.data(), expected.pixels.data(), cloud.count));
+  CHECK(same_bits(cloud.labels.data(), expected.labels.data(), cloud.count));
+  // The tree over the same points: the same order.
+  std::vector<uint32_t> order(cloud.count);
+  std::vector<KdNode> nodes(KdTree::node_capacity(cloud.count));
+  KdTree tree;
+  tree.build(expected.positions_m.data(), cloud.count, Span<uint32_t>(order.data(), order.size()),
+             Span<KdNode>(nodes.data(), nodes.size()));
+  CHECK(cloud.tree.size() == cloud.count);
+  CHECK(same_bits(cloud.tree_order.data(), order.data(), cloud.count));
+  if (cloud.dynamic_voxel_m > settings.voxel_m) ++coverage.dynamic_coarsened;
+  if (cloud.voxel_m > settings.voxel_m) ++coverage.static_coarsened;
+  if (cloud.truncated) ++coverage.truncated; else ++coverage.whole;
+}
+
+}  // namespace
+
+TEST_CASE("build_frame_cloud is bit-identical to the full-rescan reference") {
+  LabelSettings range;
+  const Tables tables(range);
+  Coverage coverage;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    const Images images(seed);
+    std::vector<PixelLabel> labels(static_cast<size_t>(kW * kH));
+    std::vector<uint8_t> scratch(labels.size());
+    label_pixels(images.frame_view(), images.background_view(), images.person_view(), tables.depth, range,
+                 Span<uint8_t>(scratch.data(), scratch.size()), Span<PixelLabel>(labels.data(), labels.size()));
+    // Random labels too: any mix the cloud may be given.
+    std::vector<PixelLabel> random_labels(labels.size());
+    std::mt19937_64 rng(seed + 100);
+    artseg::test::UniformInt<int> label_of(0, 3);
+    for (PixelLabel& l : random_labels) l = static_cast<PixelLabel>(label_of(rng));
+    const Vec3f hand = tables.rays.point(static_cast<size_t>(50 * kW + 68), 1.6f);
+    for (const std::vector<PixelLabel>* labelling : {&labels, &random_labels}) {
+      for (const size_t capacity : {size_t{20000}, size_t{600}, size_t{160}, size_t{40}, size_t{7}, size_t{1}}) {
+        for (const float voxel_m : {0.01f, 0.025f}) {
+          for (const int max_coarsening : {0, 4}) {
+            for (const bool with_roi : {false, true}) {
+              CloudSettings settings;
+              settings.voxel_m = voxel_m;
+              settings.max_coarsening = max_coarsening;
+              settings.roi_radius_m = 0.4f;
+              INFO("seed " << seed << " capacity " << capacity << " voxel " << voxel_m << " coarsening "
+                           << max_coarsening << " roi " << with_roi);
+              check_against_reference(images.frame_view(), *labelling, tables, with_roi ? &hand : nullptr, settings,
+                                      capacity, coverage);
+            }
+          }
+        }
+      }
+    }
+  }
+  // The cases reach every branch of the coarsening.
+  CHECK(coverage.dynamic_coarsened > 0);
+  CHECK(coverage.static_coarsened > 0);
+  CHECK(coverage.truncated > 0);
+  CHECK(coverage.whole > 0);
+}
+
+TEST_CASE("build_frame_cloud: scratch too small for the image gives an empty, truncated cloud") {
+  LabelSettings range;
+  const Tables tables(range);
+  const Images images(7);
+  std::vector<PixelLabel> labels(static_cast<size_t>(kW * kH), PixelLabel::kStatic);
+  Arena measure;
+  FrameCloud cloud;
+  VoxelScratch scratch;
+  cloud.reserve(measure, 100);
+  scratch.reserve(measure, 100, 10);
+  std::vector<unsigned char> memory(measure.high_water());
+  Arena arena(memory.data(), memory.size());
+  cloud.reserve(arena, 100);
+  scratch.reserve(arena, 100, 10);
+  build_frame_cloud(images.frame_view(), Span<const PixelLabel>(labels.data(), labels.size()), tables.rays,
+                    tables.depth, nullptr, CloudSettings{}, scratch, cloud);
+  CHECK(cloud.count == 0);
+  CHECK(cloud.truncated);
+  CHECK(cloud.tree.size() == 0);
+}
+
+TEST_CASE("the depth table, table labels and table normals equal the direct conversions") {
+  LabelSettings range;
+  const Tables tables(range);
+  for (uint32_t count = 0; count < DepthTable::kEntries; ++count) {
+    const float direct = depth_or_zero_m(static_cast<uint16_t>(count), kUnitM, range);
+    const float table = tables.depth.metres(static_cast<uint16_t>(count));
+    REQUIRE(same_bits(&direct, &table, 1));
+  }
+  for (uint64_t seed = 11; seed <= 13; ++seed) {
+    const Images images(seed);
+    const size_t pixels = static_cast<size_t>(kW * kH);
+    std::vector<PixelLabel> direct(pixels), fast(pixels);
+    std::vector<uint8_t> scratch(pixels);
+    for (const bool with_person : {false, true}) {
+      const MaskView person = with_person ? images.person_view() : MaskView{};
+      label_pixels(images.frame_view(), images.background_view(), person, range,
+                   Span<uint8_t>(scratch.data(), pixels), Span<PixelLabel>(direct.data(), pixels));
+      label_pixels(images.frame_view(), images.background_view(), person, tables.depth, range,
+                   Span<uint8_t>(scratch.data(), pixels), Span<PixelLabel>(fast.data(), pixels));
+      CHECK(direct == fast);
+      size_t dynamic = 0, statics = 0;
+      for (const PixelLabel l : fast) {
+        dynamic += l == PixelLabel::kDynamic ? 1u : 0u;
+        statics += l == PixelLabel::kStatic ? 1u : 0u;
+      }
+      CHECK(dynamic > 100);  // the image has both kinds (the comparison means something)
+      CHECK(statics > 100);
+    }
+    size_t normals = 0;
+    for (int v = 0; v < kH; ++v) {
+      for (int u = 0; u < kW; ++u) {
+        const DepthView view = images.frame_view();
+        const float z = depth_or_zero_m(view.at(u, v), kUnitM, range);
+        if (z <= 0.0f) continue;
+        Vec3f a = Vec3f::Zero(), b = Vec3f::Zero();
+        const bool has_a = normal_at(view, tables.rays, range, u, v, z, NormalSettings{}, a);
+        const bool has_b = normal_at(view, tables.depth, tables.rays, u, v, z, NormalSettings{}, b);
+        REQUIRE(has_a == has_b);
+        CHECK(same_bits(a.data(), b.data(), 3));
+        normals += has_a ? 1u : 0u;
+      }
+    }
+    CHECK(normals > pixels / 2);
+  }
+}
