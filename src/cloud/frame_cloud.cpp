@@ -182,6 +182,7 @@ void VoxelScratch::reserve(Arena& arena, size_t cloud_capacity, size_t pixel_cou
   cells = arena.allocate<Cell>(next_power_of_two(cloud_capacity + cloud_capacity / 3 + 1));
   insertion_order = arena.allocate<uint32_t>(cloud_capacity);
   recent = arena.allocate<RecentKey>(kRecentKeys);
+  tree_keys = arena.allocate<KdSortKey>(cloud_capacity);
   samples = arena.allocate<Sample>(pixel_count);
 }
 
@@ -243,7 +244,7 @@ void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
     out.labels[k] = dynamic ? PixelLabel::kDynamic : PixelLabel::kStatic;
     if (dynamic) ++out.dynamic_count;
   }
-  out.tree.build(out.positions_m.data(), out.count, out.tree_order, out.tree_nodes);
+  out.tree.build(out.positions_m.data(), out.count, out.tree_order, out.tree_nodes, scratch.tree_keys);
 }
 
 }  // namespace artseg::cloud

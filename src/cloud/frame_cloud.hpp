@@ -76,6 +76,7 @@ struct VoxelScratch {
   Span<Cell> cells;
   Span<uint32_t> insertion_order;  // cell indices in first-seen order
   Span<RecentKey> recent;          // kRecentKeys entries
+  Span<KdSortKey> tree_keys;       // the cloud's tree build (cloud_capacity entries)
   // pixel_count entries: the dynamic samples from the front, the static ones
   // from the back (both in scan order when read toward the middle).
   Span<Sample> samples;

@@ -18,13 +18,21 @@ size_t max_node_index(size_t node, size_t count) {
 size_t KdTree::node_capacity(size_t point_count) { return max_node_index(0, point_count) + 1; }
 
 void KdTree::build(const Vec3f* positions, size_t count, Span<uint32_t> order, Span<KdNode> nodes) {
+  build(positions, count, order, nodes, Span<KdSortKey>());
+}
+
+void KdTree::build(const Vec3f* positions, size_t count, Span<uint32_t> order, Span<KdNode> nodes,
+                   Span<KdSortKey> keys) {
   positions_ = positions;
   count_ = count;
   order_ = order;
   nodes_ = nodes;
-  if (count == 0) return;
-  for (size_t k = 0; k < count; ++k) order_[k] = static_cast<uint32_t>(k);
-  build_recursive(0, 0, count);
+  keys_ = keys.size() >= count ? keys : Span<KdSortKey>();
+  if (count > 0) {
+    for (size_t k = 0; k < count; ++k) order_[k] = static_cast<uint32_t>(k);
+    build_recursive(0, 0, count);
+  }
+  keys_ = Span<KdSortKey>();
 }
 
 void KdTree::build_recursive(size_t node, size_t lo, size_t hi) {
@@ -47,13 +55,24 @@ void KdTree::build_recursive(size_t node, size_t lo, size_t hi) {
   Eigen::Index axis = 0;
   (high - low).maxCoeff(&axis);
   const size_t mid = lo + (hi - lo) / 2;
-  uint32_t* first = order_.data() + lo;
-  std::nth_element(first, order_.data() + mid, order_.data() + hi,
-                   [this, axis](uint32_t a, uint32_t b) {
-                     const float pa = positions_[a][axis];
-                     const float pb = positions_[b][axis];
-                     return pa < pb || (pa == pb && a < b);  // total order: deterministic
-                   });
+  if (keys_.empty()) {
+    uint32_t* first = order_.data() + lo;
+    std::nth_element(first, order_.data() + mid, order_.data() + hi,
+                     [this, axis](uint32_t a, uint32_t b) {
+                       const float pa = positions_[a][axis];
+                       const float pb = positions_[b][axis];
+                       return pa < pb || (pa == pb && a < b);  // total order: deterministic
+                     });
+  } else {
+    // The same comparisons on copies of the coordinates: nth_element moves
+    // the keys exactly as it would move the indices, so the order is the same.
+    for (size_t k = lo; k < hi; ++k) keys_[k] = KdSortKey{positions_[order_[k]][axis], order_[k]};
+    std::nth_element(keys_.data() + lo, keys_.data() + mid, keys_.data() + hi,
+                     [](const KdSortKey& a, const KdSortKey& b) {
+                       return a.value < b.value || (a.value == b.value && a.index < b.index);
+                     });
+    for (size_t k = lo; k < hi; ++k) order_[k] = keys_[k].index;
+  }
   n.axis = static_cast<uint8_t>(axis);
   build_recursive(2 * node + 1, lo, mid);
   build_recursive(2 * node + 2, mid, hi);

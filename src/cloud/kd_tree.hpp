@@ -40,6 +40,13 @@ inline float box_distance2(const KdNode& node, const Eigen::Vector3f& query) {
   return d2;
 }
 
+// One point's coordinate on a split axis, with its index: the build's
+// partition scratch (contiguous, so the median search reads no positions).
+struct KdSortKey {
+  float value;
+  uint32_t index;
+};
+
 struct Neighbor {
   int32_t index = -1;  // into the positions the tree was built on; -1 = none
   float squared_distance_m2 = 0.0f;
@@ -57,6 +64,9 @@ class KdTree {
   // node_capacity(count). The tree keeps pointers to all three: they must
   // outlive it and stay unchanged.
   void build(const Vec3f* positions, size_t count, Span<uint32_t> order, Span<KdNode> nodes);
+  // The same tree, faster: keys (count entries) is scratch, free after.
+  void build(const Vec3f* positions, size_t count, Span<uint32_t> order, Span<KdNode> nodes,
+             Span<KdSortKey> keys);
 
   size_t size() const { return count_; }
 
@@ -105,6 +115,7 @@ class KdTree {
   size_t count_ = 0;
   Span<uint32_t> order_;
   Span<KdNode> nodes_;
+  Span<KdSortKey> keys_;  // during a build only; empty = partition order_ directly
 };
 
 }  // namespace artseg::cloud

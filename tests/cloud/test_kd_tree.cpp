@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -147,5 +148,31 @@ TEST_CASE("k-d tree agrees with nanoflann on nearest distances") {
     nano.knnSearch(query.data(), 1, &nano_index, &nano_d2);
     const Neighbor ours = built.tree.nearest(query, 100.0f);
     CHECK(ours.squared_distance_m2 == Approx(nano_d2).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("the keyed tree build gives the indirect build's order and nodes, ties included") {
+  std::mt19937_64 rng(21);
+  for (const size_t n : {size_t{0}, size_t{1}, size_t{16}, size_t{17}, size_t{500}, size_t{5000}}) {
+    std::vector<Vec3f> points;
+    for (size_t i = 0; i < n; ++i) {
+      // Coordinates on a coarse lattice: many equal values on every axis.
+      points.emplace_back(static_cast<float>(rng() % 7) * 0.1f, static_cast<float>(rng() % 5) * 0.1f,
+                          static_cast<float>(rng() % 50) * 0.01f);
+    }
+    const Built indirect(points);
+    std::vector<uint32_t> order(n);
+    std::vector<KdNode> nodes(KdTree::node_capacity(n));
+    std::vector<KdSortKey> keys(n);
+    KdTree keyed;
+    keyed.build(points.data(), n, Span<uint32_t>(order.data(), order.size()), Span<KdNode>(nodes.data(), nodes.size()),
+                Span<KdSortKey>(keys.data(), keys.size()));
+    CHECK(order == indirect.order);
+    REQUIRE(nodes.size() == indirect.nodes.size());
+    for (size_t k = 0; k < nodes.size(); ++k) {  // field by field (the padding is not compared)
+      CHECK(std::memcmp(nodes[k].box_low, indirect.nodes[k].box_low, sizeof(nodes[k].box_low)) == 0);
+      CHECK(std::memcmp(nodes[k].box_high, indirect.nodes[k].box_high, sizeof(nodes[k].box_high)) == 0);
+      CHECK(nodes[k].axis == indirect.nodes[k].axis);
+    }
   }
 }
