@@ -23,11 +23,19 @@ inline size_t next_power_of_two(size_t n) {
 // Callers keep points finite and voxels >= 1 mm (the camera's rays and the
 // config are checked at create); a coordinate beyond +-2^40 cells anyway (or
 // NaN) goes to cell 0 rather than into an undefined float-to-integer cast.
+//
+// The cell is floor(x * inverse_voxel), computed as a truncation stepped down
+// for negative fractions (std::floor is a long sequence without SSE4.1). It
+// is the same integer: a float of magnitude >= 2^23 is whole (floor(y) = y, so
+// |floor(y)| < 2^40 exactly when |y| < 2^40), and the truncation of a float
+// is a float again, so comparing it with y is exact.
 inline int64_t voxel_key(const Eigen::Vector3f& p, float inverse_voxel, uint64_t tag = 0) {
   const auto cell = [inverse_voxel](float x) {
-    const float scaled = std::floor(x * inverse_voxel);
+    const float scaled = x * inverse_voxel;
     if (!(std::abs(scaled) < 1099511627776.0f)) return int64_t{0};  // 2^40
-    const auto i = static_cast<int64_t>(scaled) + (int64_t{1} << 19);
+    auto floor_i = static_cast<int64_t>(scaled);
+    if (static_cast<float>(floor_i) > scaled) --floor_i;
+    const int64_t i = floor_i + (int64_t{1} << 19);
     return i & ((int64_t{1} << 20) - 1);
   };
   return (static_cast<int64_t>(tag & 1u) << 60) | (cell(p.x()) << 40) | (cell(p.y()) << 20) | cell(p.z());

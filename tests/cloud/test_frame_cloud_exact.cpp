@@ -5,7 +5,9 @@
 // the region of interest, with holes and out-of-range depth, row padding.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -243,4 +245,33 @@ TEST_CASE("the depth table, table labels and table normals equal the direct conv
     }
     CHECK(normals > pixels / 2);
   }
+}
+
+TEST_CASE("voxel_key equals the std::floor form on every kind of coordinate") {
+  const auto reference = [](const Vec3f& p, float inverse_voxel, uint64_t tag) {
+    const auto cell = [inverse_voxel](float x) {
+      const float scaled = std::floor(x * inverse_voxel);
+      if (!(std::abs(scaled) < 1099511627776.0f)) return int64_t{0};
+      const auto i = static_cast<int64_t>(scaled) + (int64_t{1} << 19);
+      return i & ((int64_t{1} << 20) - 1);
+    };
+    return (static_cast<int64_t>(tag & 1u) << 60) | (cell(p.x()) << 40) | (cell(p.y()) << 20) | cell(p.z());
+  };
+  std::vector<float> values{0.0f, -0.0f, 0.5f, -0.5f, 1.0f, -1.0f, -1e-30f, 1e-30f, 8388607.5f, -8388607.5f,
+                            8388608.0f, -8388609.0f, 1099511627776.0f, -1099511627776.0f, 1099511562240.0f,
+                            -1099511562240.0f, 3e38f, -3e38f, std::numeric_limits<float>::infinity(),
+                            -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN()};
+  std::mt19937_64 rng(5);
+  artseg::test::Uniform<float> metres(-6.0f, 6.0f);
+  for (int k = 0; k < 20000; ++k) values.push_back(metres(rng));
+  for (int k = 0; k < 2000; ++k) values.push_back(static_cast<float>(static_cast<int>(rng() % 2001) - 1000) * 0.015f);
+  size_t checked = 0;
+  for (const float inverse_voxel : {1.0f, 1.0f / 0.015f, 1.0f / 0.0225f, 1.0f / 0.05f, 1000.0f}) {
+    for (size_t k = 0; k + 2 < values.size(); ++k) {
+      const Vec3f p(values[k], values[k + 1], values[k + 2]);
+      REQUIRE(voxel_key(p, inverse_voxel, k & 1u) == reference(p, inverse_voxel, k & 1u));
+      ++checked;
+    }
+  }
+  CHECK(checked > 100000);
 }
