@@ -87,8 +87,8 @@ PushBreakdown push_breakdown(const LoadedWorkload& workload, const artseg_config
     if (!background_built) {
       cloud::label_pixels(background, background, cloud::MaskView{}, depth_table, settings.cloud.labels, b.scratch,
                           b.labels);
-      cloud::build_frame_cloud(background, Span<const cloud::PixelLabel>(b.labels.data(), pixels), rays, depth_table, &hand_m,
-                               settings.cloud, b.voxels, b.background);
+      cloud::build_frame_cloud(background, Span<const cloud::PixelLabel>(b.labels.data(), pixels), rays, depth_table,
+                               &hand_m, settings.cloud, b.voxels, b.background);
       background_built = true;
     }
     hand.push_back(hand_ms);
@@ -129,7 +129,8 @@ PushBreakdown push_breakdown(const LoadedWorkload& workload, const artseg_config
     cloud_ms.push_back(now_ms() - t);
     points += static_cast<double>(b.cloud.count);
     t = now_ms();
-    b.cloud.tree.build(b.cloud.positions_m.data(), b.cloud.count, b.cloud.tree_order, b.cloud.tree_nodes);
+    b.cloud.tree.build(b.cloud.positions_m.data(), b.cloud.count, b.cloud.tree_order, b.cloud.tree_nodes,
+                       b.voxels.tree_keys);
     tree.push_back(now_ms() - t);
     t = now_ms();
     cloud::select_queries(b.cloud, settings.query_voxel_m, b.voxels, b.queries);

@@ -19,7 +19,9 @@ constexpr int kMaxOrRadiusPx = 16;
 void dilate_by_counting(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<uint8_t> out) {
   const int w = mask.width;
   const int h = mask.height;
-  const auto at = [w](int u, int v) { return static_cast<size_t>(v) * static_cast<size_t>(w) + static_cast<size_t>(u); };
+  const auto at = [w](int u, int v) {
+    return static_cast<size_t>(v) * static_cast<size_t>(w) + static_cast<size_t>(u);
+  };
   for (int v = 0; v < h; ++v) {
     int count = 0;
     for (int u = 0; u < std::min(radius_px, w); ++u) count += mask.at(u, v) ? 1 : 0;
