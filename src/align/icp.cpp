@@ -28,11 +28,15 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
       const geometry::RigidMotion motion = estimate.motion_b_from_a(a, b);
       const Eigen::Matrix3f rotation = motion.rotation.cast<float>();
       const Eigen::Vector3f translation = motion.translation.cast<float>();
+      // Queries in a row lie near each other: the last pair's target bounds
+      // the next search (the same nearest neighbour, found sooner).
+      int32_t hint = -1;
       for (uint32_t index : from.queries) {
         const Eigen::Vector3f& p = from.cloud->positions_m[index];
         const Eigen::Vector3f moved = rotation * p + translation;
-        const cloud::Neighbor nn = to.cloud->tree.nearest(moved, static_cast<float>(gate_m));
+        const cloud::Neighbor nn = to.cloud->tree.nearest(moved, static_cast<float>(gate_m), hint);
         if (!nn.found()) continue;
+        hint = nn.index;
         if (count == out.size()) {
           if (truncated != nullptr) *truncated = true;
           return count;

@@ -39,6 +39,8 @@ void KdTree::build_recursive(size_t node, size_t lo, size_t hi) {
     n.box_low[a] = low[a];
     n.box_high[a] = high[a];
   }
+  n.box_low[3] = 0.0f;  // the fourth coordinate of every box (see KdNode)
+  n.box_high[3] = 0.0f;
   if (hi - lo <= kLeafSize) {
     n.axis = kLeafAxis;
     return;
@@ -60,46 +62,90 @@ void KdTree::build_recursive(size_t node, size_t lo, size_t hi) {
 }
 
 Neighbor KdTree::nearest(const Vec3f& query, float max_distance_m) const {
-  Neighbor best;
-  best.squared_distance_m2 = max_distance_m * max_distance_m;
-  if (count_ > 0 && box_distance2(nodes_[0], query) <= best.squared_distance_m2 * kPruneMargin) {
-    nearest_recursive(0, 0, count_, query, best);
-  }
-  return best;
+  return nearest_below(query, max_distance_m * max_distance_m);
 }
 
-// The answer, the point of smallest (squared distance, index), is the same as
-// a brute-force search's: a node is skipped only when the distance to its box
-// (a lower bound of the distance to any of its points) exceeds the best
-// squared distance found, with a margin of many float roundings. The nearer
-// child is searched first (the left one on a tie).
-void KdTree::nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, Neighbor& best) const {
-  const KdNode& n = nodes_[node];
-  if (n.axis == kLeafAxis) {
-    for (size_t k = lo; k < hi; ++k) {
-      const uint32_t index = order_[k];
-      const float d2 = (positions_[index] - query).squaredNorm();
-      // Ties go to the lower index, so the answer does not depend on tree shape.
-      if (d2 < best.squared_distance_m2 ||
-          (d2 == best.squared_distance_m2 && best.found() &&
-           static_cast<int32_t>(index) < best.index)) {
-        best.squared_distance_m2 = d2;
-        best.index = static_cast<int32_t>(index);
+Neighbor KdTree::nearest(const Vec3f& query, float max_distance_m, int32_t hint) const {
+  const float max2 = max_distance_m * max_distance_m;
+  if (hint >= 0 && static_cast<size_t>(hint) < count_) {
+    const float hint2 = (positions_[static_cast<size_t>(hint)] - query).squaredNorm();
+    const float bound2 = hint2 * kHintMargin + kHintFloor;
+    if (bound2 < max2) {
+      // The answer is at most as far as the hint, so below bound2 < max2: the
+      // same smallest (squared distance, index). Should rounding ever defeat
+      // that, the full search below still gives it.
+      const Neighbor best = nearest_below(query, bound2);
+      if (best.found()) return best;
+    }
+  }
+  return nearest_below(query, max2);
+}
+
+// The answer, the point of smallest (squared distance, index) below bound2,
+// is the same as a brute-force search's: a node is skipped only when the
+// distance to its box (a lower bound of the distance to any of its points)
+// exceeds the best squared distance found, with a margin of many float
+// roundings. The nearer child is searched first (the left one on a tie), the
+// other one is kept on a stack and searched when still near enough.
+Neighbor KdTree::nearest_below(const Vec3f& query, float bound2) const {
+  Neighbor best;
+  best.squared_distance_m2 = bound2;
+  if (count_ == 0) return best;
+  const Eigen::Array4f query4 = box_query(query);
+  if (box_distance2(nodes_[0], query4) > bound2 * kPruneMargin) return best;
+  struct Pending {
+    size_t node, lo, hi;
+    float box_d2;
+  };
+  Pending stack[kMaxDepth];
+  size_t top = 0;
+  size_t node = 0, lo = 0, hi = count_;
+  // Moves to the last pending child still within reach; false when none is.
+  const auto resume = [&]() {
+    while (top > 0) {
+      const Pending& p = stack[--top];
+      if (p.box_d2 <= best.squared_distance_m2 * kPruneMargin) {
+        node = p.node;
+        lo = p.lo;
+        hi = p.hi;
+        return true;
       }
     }
-    return;
-  }
-  const size_t mid = lo + (hi - lo) / 2;
-  const size_t left = 2 * node + 1;
-  const size_t right = 2 * node + 2;
-  const float left_d2 = box_distance2(nodes_[left], query);
-  const float right_d2 = box_distance2(nodes_[right], query);
-  if (left_d2 <= right_d2) {
-    if (left_d2 <= best.squared_distance_m2 * kPruneMargin) nearest_recursive(left, lo, mid, query, best);
-    if (right_d2 <= best.squared_distance_m2 * kPruneMargin) nearest_recursive(right, mid, hi, query, best);
-  } else {
-    if (right_d2 <= best.squared_distance_m2 * kPruneMargin) nearest_recursive(right, mid, hi, query, best);
-    if (left_d2 <= best.squared_distance_m2 * kPruneMargin) nearest_recursive(left, lo, mid, query, best);
+    return false;
+  };
+  while (true) {
+    if (hi - lo <= kLeafSize) {
+      for (size_t k = lo; k < hi; ++k) {
+        const uint32_t index = order_[k];
+        const float d2 = (positions_[index] - query).squaredNorm();
+        // Ties go to the lower index, so the answer does not depend on tree shape.
+        if (d2 < best.squared_distance_m2 ||
+            (d2 == best.squared_distance_m2 && best.found() && static_cast<int32_t>(index) < best.index)) {
+          best.squared_distance_m2 = d2;
+          best.index = static_cast<int32_t>(index);
+        }
+      }
+      if (!resume()) return best;
+      continue;
+    }
+    const size_t mid = lo + (hi - lo) / 2;
+    const size_t left = 2 * node + 1;
+    const size_t right = 2 * node + 2;
+    const float left_d2 = box_distance2(nodes_[left], query4);
+    const float right_d2 = box_distance2(nodes_[right], query4);
+    const bool left_first = left_d2 <= right_d2;
+    const Pending near = left_first ? Pending{left, lo, mid, left_d2} : Pending{right, mid, hi, right_d2};
+    const Pending far = left_first ? Pending{right, mid, hi, right_d2} : Pending{left, lo, mid, left_d2};
+    const float reach2 = best.squared_distance_m2 * kPruneMargin;
+    if (far.box_d2 <= reach2) stack[top++] = far;
+    if (near.box_d2 <= reach2) {
+      node = near.node;
+      lo = near.lo;
+      hi = near.hi;
+      continue;
+    }
+    // Neither child is near enough (the far one is not either: near <= far).
+    if (!resume()) return best;
   }
 }
 

@@ -21,23 +21,28 @@ using Vec3f = Eigen::Vector3f;
 
 // A node's cell is the bounding box of its points: a search skips a node
 // whose box is farther than the best found (tight on the thin surfaces of a
-// depth cloud, where split planes alone bound the distance poorly).
+// depth cloud, where split planes alone bound the distance poorly). The boxes
+// have a fourth coordinate, always 0, so that a box distance is one 4-lane
+// operation.
 struct KdNode {
-  float box_low[3] = {0.0f, 0.0f, 0.0f};
-  float box_high[3] = {0.0f, 0.0f, 0.0f};
+  float box_low[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+  float box_high[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   uint8_t axis = 0;  // the split axis 0, 1, 2; 3 marks a leaf
 };
 
-// The squared distance from query to the node's box (0 inside).
-inline float box_distance2(const KdNode& node, const Eigen::Vector3f& query) {
-  float d2 = 0.0f;
-  for (int a = 0; a < 3; ++a) {
-    const float below = node.box_low[a] - query[a];
-    const float above = query[a] - node.box_high[a];
-    const float d = below > 0.0f ? below : (above > 0.0f ? above : 0.0f);
-    d2 += d * d;
-  }
-  return d2;
+// A query point with the fourth coordinate 0 (see KdNode).
+inline Eigen::Array4f box_query(const Eigen::Vector3f& query) {
+  return Eigen::Array4f(query.x(), query.y(), query.z(), 0.0f);
+}
+
+// The squared distance from query to the node's box (0 inside). Per axis, at
+// most one of low - q and q - high is positive (low <= high). Only used to
+// prune, with a margin (KdTree::kPruneMargin): its rounding never changes an answer.
+inline float box_distance2(const KdNode& node, const Eigen::Array4f& query) {
+  const Eigen::Map<const Eigen::Array4f> low(node.box_low);
+  const Eigen::Map<const Eigen::Array4f> high(node.box_high);
+  const Eigen::Array4f d = (low - query).max(query - high).max(0.0f);
+  return (d * d).sum();
 }
 
 struct Neighbor {
@@ -60,8 +65,15 @@ class KdTree {
 
   size_t size() const { return count_; }
 
-  // The nearest point strictly within max_distance_m of query, or none.
+  // The nearest point strictly within max_distance_m of query, or none: of
+  // those, the one of smallest (squared distance, index), as brute force finds.
   Neighbor nearest(const Vec3f& query, float max_distance_m) const;
+
+  // The same answer, found faster when hint (an index into the positions, or
+  // -1) is near the answer: the search starts from a bound just above the
+  // hint's distance instead of max_distance_m. Nearby queries in a row pass
+  // the previous answer.
+  Neighbor nearest(const Vec3f& query, float max_distance_m, int32_t hint) const;
 
   // Calls visit(index, squared_distance_m2) for every point within radius_m
   // of query (in tree order, which is deterministic).
@@ -69,18 +81,19 @@ class KdTree {
   void radius_search(const Vec3f& query, float radius_m, Visit&& visit) const {
     if (count_ == 0) return;
     const float radius2 = radius_m * radius_m;
-    if (box_distance2(nodes_[0], query) > radius2 * kPruneMargin) return;
-    radius_recursive(0, 0, count_, query, radius2, visit);
+    if (box_distance2(nodes_[0], box_query(query)) > radius2 * kPruneMargin) return;
+    radius_recursive(0, 0, count_, query, box_query(query), radius2, visit);
   }
 
  private:
   void build_recursive(size_t node, size_t lo, size_t hi);
-  void nearest_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, Neighbor& best) const;
+  // The smallest (squared distance, index) below bound2, or none (best's
+  // distance is then bound2).
+  Neighbor nearest_below(const Vec3f& query, float bound2) const;
   template <typename Visit>
-  void radius_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, float radius2,
-                        Visit& visit) const {
-    const KdNode& n = nodes_[node];
-    if (n.axis == kLeafAxis) {
+  void radius_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, const Eigen::Array4f& query4,
+                        float radius2, Visit& visit) const {
+    if (hi - lo <= kLeafSize) {  // a leaf
       for (size_t k = lo; k < hi; ++k) {
         const uint32_t index = order_[k];
         const float d2 = (positions_[index] - query).squaredNorm();
@@ -89,11 +102,11 @@ class KdTree {
       return;
     }
     const size_t mid = lo + (hi - lo) / 2;
-    if (box_distance2(nodes_[2 * node + 1], query) <= radius2 * kPruneMargin) {
-      radius_recursive(2 * node + 1, lo, mid, query, radius2, visit);
+    if (box_distance2(nodes_[2 * node + 1], query4) <= radius2 * kPruneMargin) {
+      radius_recursive(2 * node + 1, lo, mid, query, query4, radius2, visit);
     }
-    if (box_distance2(nodes_[2 * node + 2], query) <= radius2 * kPruneMargin) {
-      radius_recursive(2 * node + 2, mid, hi, query, radius2, visit);
+    if (box_distance2(nodes_[2 * node + 2], query4) <= radius2 * kPruneMargin) {
+      radius_recursive(2 * node + 2, mid, hi, query, query4, radius2, visit);
     }
   }
 
@@ -101,6 +114,14 @@ class KdTree {
   // A cell is searched unless its distance bound exceeds the best by more than
   // float rounding could explain (relative 1e-5 against about 4e-7).
   static constexpr float kPruneMargin = 1.0f + 1e-5f;
+  // A hint at squared distance h2 starts the search at h2 * kHintMargin +
+  // kHintFloor: above h2 however the hint's distance rounds in the leaf (a few
+  // ulps), so the hint, or something nearer, is found.
+  static constexpr float kHintMargin = 1.0f + 1e-5f;
+  static constexpr float kHintFloor = 1e-30f;
+  // Pending far children of a search: at most one per tree level (64 levels
+  // hold 2^64 points).
+  static constexpr size_t kMaxDepth = 64;
   const Vec3f* positions_ = nullptr;
   size_t count_ = 0;
   Span<uint32_t> order_;

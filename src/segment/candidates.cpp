@@ -62,11 +62,16 @@ size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align:
   const bool short_is_full = short_radius >= search;
   const auto min_frames = static_cast<size_t>(std::max(settings.min_frames, 1));
 
+  // Each frame's last neighbour found: reference points in a row lie near
+  // each other, so it bounds the next search (the same answer, found sooner).
+  std::array<int32_t, align::kMaxAlignFrames> hints;
+  hints.fill(-1);
   // One frame's vote from a search within `radius`.
   const auto vote = [&](size_t fi, const Eigen::Vector3f& moved, const Eigen::Vector3f& moved_normal,
                         float radius, bool full) {
     const cloud::FrameCloud& target = *frames[fi];
-    const cloud::Neighbor nn = target.tree.nearest(moved, radius);
+    const cloud::Neighbor nn = target.tree.nearest(moved, radius, hints[fi]);
+    if (nn.found()) hints[fi] = nn.index;
     if (!nn.found()) {
       if (!full) return Vote::kUnknown;
       return search * search < tau2 ? Vote::kSmall : Vote::kLarge;

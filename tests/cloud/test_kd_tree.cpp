@@ -149,3 +149,50 @@ TEST_CASE("k-d tree agrees with nanoflann on nearest distances") {
     CHECK(ours.squared_distance_m2 == Approx(nano_d2).epsilon(1e-6));
   }
 }
+
+namespace {
+
+// Points on a coarse grid: many equal distances, so ties decide the answers.
+std::vector<Vec3f> grid_cloud(std::mt19937_64& rng, size_t n) {
+  std::uniform_int_distribution<int> cell(-6, 6);
+  std::vector<Vec3f> pts;
+  for (size_t i = 0; i < n; ++i) {
+    const int x = cell(rng);
+    const int y = cell(rng);
+    const int z = cell(rng);
+    pts.emplace_back(0.05f * static_cast<float>(x), 0.05f * static_cast<float>(y), 2.0f + 0.05f * static_cast<float>(z));
+  }
+  return pts;
+}
+
+}  // namespace
+
+TEST_CASE("k-d tree nearest with a hint gives the answer without one (brute force oracle)") {
+  std::mt19937_64 rng(515);
+  for (size_t n : {1u, 17u, 300u, 4000u}) {
+    for (int kind = 0; kind < 3; ++kind) {
+      const Built built(kind == 2 ? grid_cloud(rng, n) : random_cloud(rng, n, kind == 1));
+      artseg::test::Uniform<float> u(-1.2f, 1.2f);
+      std::uniform_int_distribution<int32_t> any(-3, static_cast<int32_t>(n) + 3);
+      int32_t previous = -1;
+      for (int q = 0; q < 300; ++q) {
+        const Vec3f offset = random_vec3f(u, rng);
+        // Queries on grid points (exact ties) and between them.
+        Vec3f query(offset.x(), offset.y(), 2.0f + offset.z() * 0.3f);
+        if (kind == 2 && q % 2 == 0) query = built.points[static_cast<size_t>(q) % n];
+        for (float max_distance : {0.02f, 0.05f, 0.3f, 10.0f}) {
+          const Neighbor expected = brute_nearest(built.points, query, max_distance);
+          const Neighbor plain = built.tree.nearest(query, max_distance);
+          REQUIRE(plain.index == expected.index);
+          // Hints: none, out of range, any point, the answer itself, the previous answer.
+          for (int32_t hint : {int32_t{-1}, static_cast<int32_t>(n), any(rng), expected.index, previous}) {
+            const Neighbor got = built.tree.nearest(query, max_distance, hint);
+            REQUIRE(got.index == expected.index);
+            REQUIRE(got.squared_distance_m2 == plain.squared_distance_m2);
+          }
+        }
+        previous = built.tree.nearest(query, 10.0f).index;
+      }
+    }
+  }
+}
