@@ -11,6 +11,66 @@ namespace {
 // Equal bits: the same motion (0.0 and -0.0 are kept apart).
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+using Mat36 = Eigen::Matrix<double, 3, 6>;
+using Mat66 = Eigen::Matrix<double, 6, 6>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+// A group's affine Jacobian J(p) = a[0] + d_x a[1] + d_y a[2] + d_z a[3] and
+// motion y(p) = moved0 + rotation d, d = p - p0 (see add_group).
+struct GroupTerms {
+  const std::array<Mat36, 4>& a;
+  const Vec3& p0;
+  const Vec3& moved0;
+  const Eigen::Matrix3d& rotation;
+};
+
+// x . y summed left to right, as Eigen sums a 3-vector's dot product.
+inline double dot3(const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; }
+
+// The upper triangle of J^T W J and J^T W r over the pairs, for the first
+// kUsed Jacobian columns (the others are zero): the arithmetic of the general
+// loop, operation for operation, with the column count known to the compiler.
+template <int kUsed>
+void accumulate_pairs(const GroupTerms& group, Span<const Correspondence> pairs, const solve::RobustLoss& loss,
+                      solve::Linearization& lin, Mat66& hessian, Vec6& gradient) {
+  using MatJ = Eigen::Matrix<double, 3, kUsed>;
+  const MatJ a0 = group.a[0].leftCols<kUsed>();
+  const MatJ a1 = group.a[1].leftCols<kUsed>();
+  const MatJ a2 = group.a[2].leftCols<kUsed>();
+  const MatJ a3 = group.a[3].leftCols<kUsed>();
+  constexpr auto kSize = static_cast<size_t>(kUsed);
+  double h[kSize][kSize] = {};
+  double g[kSize] = {};
+  for (const Correspondence& c : pairs) {
+    const Vec3 d = c.p_a_m.cast<double>() - group.p0;
+    const MatJ j = a0 + d.x() * a1 + d.y() * a2 + d.z() * a3;
+    const Vec3 r = group.moved0 + group.rotation * d - c.q_b_m.cast<double>();
+    const double weight = static_cast<double>(c.weight);
+    if (c.normal_b.squaredNorm() > 0.5f) {
+      const Vec3 n = c.normal_b.cast<double>();
+      const double s = n.dot(r);
+      double jn[kSize];
+      for (int u = 0; u < kUsed; ++u) jn[u] = dot3(j.col(u).data(), n.data());
+      const double w = lin.add_robust_cost(s * s, loss, weight);
+      for (int u = 0; u < kUsed; ++u) {
+        const double w_jn = w * jn[u];
+        g[u] += w_jn * s;
+        for (int v = u; v < kUsed; ++v) h[u][v] += w_jn * jn[v];
+      }
+    } else {
+      const double w = lin.add_robust_cost(r.squaredNorm(), loss, weight);
+      for (int u = 0; u < kUsed; ++u) {
+        g[u] += w * dot3(j.col(u).data(), r.data());
+        for (int v = u; v < kUsed; ++v) h[u][v] += w * dot3(j.col(u).data(), j.col(v).data());
+      }
+    }
+  }
+  for (int u = 0; u < kUsed; ++u) {
+    gradient(u) = g[u];
+    for (int v = u; v < kUsed; ++v) hessian(u, v) = h[u][v];
+  }
+}
+
 }  // namespace
 
 void AlignmentProblem::evaluate(const Params& params, solve::Linearization& lin) const {
@@ -56,9 +116,6 @@ void AlignmentProblem::evaluate_cost(const Params& params, solve::Linearization&
 
 void AlignmentProblem::add_group(const Params& params, size_t begin, size_t end,
                                  solve::Linearization& lin) const {
-  using Mat36 = Eigen::Matrix<double, 3, 6>;
-  using Mat66 = Eigen::Matrix<double, 6, 6>;
-  using Vec6 = Eigen::Matrix<double, 6, 1>;
   const Correspondence& first = pairs_[begin];
   const double delta = params.states_m_or_rad[first.frame_b] - params.states_m_or_rad[first.frame_a];
   const geometry::JointStateTerms terms = geometry::joint_state_terms(params.joint, delta);
@@ -99,32 +156,14 @@ void AlignmentProblem::add_group(const Params& params, size_t begin, size_t end,
   const solve::RobustLoss& loss = losses_[first.loss_group];
   Mat66 hessian = Mat66::Zero();
   Vec6 gradient = Vec6::Zero();
-  for (size_t k = begin; k < end; ++k) {
-    const Correspondence& c = pairs_[k];
-    const Vec3 d = c.p_a_m.cast<double>() - p0;
-    const Mat36 j = a[0] + d.x() * a[1] + d.y() * a[2] + d.z() * a[3];
-    const Vec3 r = moved0 + rotation * d - c.q_b_m.cast<double>();
-    const double weight = static_cast<double>(c.weight);
-    // The upper triangle of the used columns only (mirrored below).
-    if (c.normal_b.squaredNorm() > 0.5f) {
-      const Vec3 n = c.normal_b.cast<double>();
-      const double s = n.dot(r);
-      const Vec6 jn = j.transpose() * n;
-      const double w = lin.add_robust_cost(s * s, loss, weight);
-      for (int u = 0; u < used; ++u) {
-        const double w_jn = w * jn(u);
-        gradient(u) += w_jn * s;
-        for (int v = u; v < used; ++v) hessian(u, v) += w_jn * jn(v);
-      }
-    } else {
-      const double w = lin.add_robust_cost(r.squaredNorm(), loss, weight);
-      for (int u = 0; u < used; ++u) {
-        gradient(u) += w * j.col(u).dot(r);
-        for (int v = u; v < used; ++v) {
-          hessian(u, v) += w * j.col(u).dot(j.col(v));
-        }
-      }
-    }
+  const GroupTerms group{a, p0, moved0, rotation};
+  const Span<const Correspondence> pairs(pairs_.data() + begin, end - begin);
+  switch (used) {
+    case 2: accumulate_pairs<2>(group, pairs, loss, lin, hessian, gradient); break;
+    case 3: accumulate_pairs<3>(group, pairs, loss, lin, hessian, gradient); break;
+    case 4: accumulate_pairs<4>(group, pairs, loss, lin, hessian, gradient); break;
+    case 5: accumulate_pairs<5>(group, pairs, loss, lin, hessian, gradient); break;
+    default: accumulate_pairs<6>(group, pairs, loss, lin, hessian, gradient); break;
   }
   for (int u = 0; u < used; ++u) {
     for (int v = 0; v < u; ++v) hessian(u, v) = hessian(v, u);

@@ -139,3 +139,144 @@ TEST_CASE("alignment normal equations equal the per-pair sum of w J^T J and w J^
     }
   }
 }
+
+namespace {
+
+// The normal equations as the general loop computed them before the loop was
+// specialised on the column count (alignment_problem.cpp before est5): every
+// pair's Jacobian over six columns, unused ones zero. The specialised loop
+// must give the same bits.
+void general_loop_evaluate(const AlignmentProblem& problem, Span<const Correspondence> pairs,
+                           const artseg::solve::RobustLoss (&losses)[2], const JointEstimate& params,
+                           artseg::solve::Linearization& lin) {
+  using Mat36 = Eigen::Matrix<double, 3, 6>;
+  using Mat66 = Eigen::Matrix<double, 6, 6>;
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  size_t begin = 0;
+  while (begin < pairs.size()) {
+    size_t end = begin + 1;
+    while (end < pairs.size() && pairs[end].frame_a == pairs[begin].frame_a &&
+           pairs[end].frame_b == pairs[begin].frame_b && pairs[end].loss_group == pairs[begin].loss_group) {
+      ++end;
+    }
+    const Correspondence& first = pairs[begin];
+    const double delta = params.states_m_or_rad[first.frame_b] - params.states_m_or_rad[first.frame_a];
+    const artseg::geometry::JointStateTerms terms = artseg::geometry::joint_state_terms(params.joint, delta);
+    std::array<int, 6> columns{};
+    int used = 0;
+    const int jd = problem.joint_dim();
+    for (int k = 0; k < jd; ++k) columns[static_cast<size_t>(used++)] = k;
+    const int col_b = problem.state_column(first.frame_b);
+    const int col_a = problem.state_column(first.frame_a);
+    const int slot_b = col_b >= 0 ? used : -1;
+    if (col_b >= 0) columns[static_cast<size_t>(used++)] = col_b;
+    const int slot_a = (col_a >= 0 && col_a != col_b) ? used : -1;
+    if (slot_a >= 0) columns[static_cast<size_t>(used++)] = col_a;
+    const auto jacobian_at = [&](const Vec3& p, Vec3& moved) {
+      const artseg::geometry::MotionJacobian jac = artseg::geometry::motion_jacobian(params.joint, delta, terms, p);
+      Mat36 j = Mat36::Zero();
+      j.leftCols(jd) = jac.d_joint.leftCols(jd);
+      if (slot_b >= 0) j.col(slot_b) = jac.d_state;
+      if (slot_a >= 0) j.col(slot_a) = -jac.d_state;
+      moved = jac.moved;
+      return j;
+    };
+    const Vec3 p0 = first.p_a_m.cast<double>();
+    Vec3 moved0;
+    std::array<Mat36, 4> a;
+    a[0] = jacobian_at(p0, moved0);
+    Eigen::Matrix3d rotation;
+    for (int i = 0; i < 3; ++i) {
+      Vec3 moved_i;
+      a[static_cast<size_t>(i + 1)] = jacobian_at(p0 + Vec3::Unit(i), moved_i) - a[0];
+      rotation.col(i) = moved_i - moved0;
+    }
+    const artseg::solve::RobustLoss& loss = losses[first.loss_group];
+    Mat66 hessian = Mat66::Zero();
+    Vec6 gradient = Vec6::Zero();
+    for (size_t k = begin; k < end; ++k) {
+      const Correspondence& c = pairs[k];
+      const Vec3 d = c.p_a_m.cast<double>() - p0;
+      const Mat36 j = a[0] + d.x() * a[1] + d.y() * a[2] + d.z() * a[3];
+      const Vec3 r = moved0 + rotation * d - c.q_b_m.cast<double>();
+      const double weight = static_cast<double>(c.weight);
+      if (c.normal_b.squaredNorm() > 0.5f) {
+        const Vec3 n = c.normal_b.cast<double>();
+        const double s = n.dot(r);
+        const Vec6 jn = j.transpose() * n;
+        const double w = lin.add_robust_cost(s * s, loss, weight);
+        for (int u = 0; u < used; ++u) {
+          const double w_jn = w * jn(u);
+          gradient(u) += w_jn * s;
+          for (int v = u; v < used; ++v) hessian(u, v) += w_jn * jn(v);
+        }
+      } else {
+        const double w = lin.add_robust_cost(r.squaredNorm(), loss, weight);
+        for (int u = 0; u < used; ++u) {
+          gradient(u) += w * j.col(u).dot(r);
+          for (int v = u; v < used; ++v) hessian(u, v) += w * j.col(u).dot(j.col(v));
+        }
+      }
+    }
+    for (int u = 0; u < used; ++u) {
+      for (int v = 0; v < u; ++v) hessian(u, v) = hessian(v, u);
+    }
+    lin.add_block(hessian, gradient, columns, used);
+    begin = end;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("alignment normal equations are bit-identical to the general six-column loop", "[jacobian]") {
+  std::mt19937_64 rng(515);
+  for (JointType type : {JointType::kPrismatic, JointType::kRevolute}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      JointEstimate x;
+      x.joint = type == JointType::kPrismatic
+                    ? Joint::prismatic(artseg::test::random_unit(rng))
+                    : Joint::revolute(artseg::test::random_unit(rng), artseg::test::random_vec(rng, 2.0));
+      const int frames = 6;
+      x.frame_count = frames;
+      for (int f = 1; f < frames; ++f) {
+        // Two frames share a state: a group whose state difference is 0.
+        x.states_m_or_rad[static_cast<size_t>(f)] =
+            f == 2 ? x.states_m_or_rad[1] : artseg::test::random_uniform(rng, -0.8, 0.8);
+      }
+      // Frame pairs with the reference on either side (fewer columns) and between moving frames.
+      std::vector<Correspondence> pairs;
+      for (int a = 0; a < frames; ++a) {
+        for (int b = 0; b < frames; ++b) {
+          if (a == b) continue;
+          const int count = 1 + static_cast<int>(rng() % 40);
+          for (int k = 0; k < count; ++k) {
+            Correspondence c;
+            c.p_a_m = (Vec3(0.0, 0.0, 2.0) + artseg::test::random_vec(rng, 1.0)).cast<float>();
+            c.q_b_m = (Vec3(0.0, 0.0, 2.0) + artseg::test::random_vec(rng, 1.0)).cast<float>();
+            c.frame_a = static_cast<uint8_t>(a);
+            c.frame_b = static_cast<uint8_t>(b);
+            c.weight = static_cast<float>(artseg::test::random_uniform(rng, 0.1, 3.0));
+            c.loss_group = static_cast<uint8_t>(k < count / 2 ? 0 : 1);
+            if (rng() % 2 == 0) c.normal_b = artseg::test::random_unit(rng).cast<float>();
+            pairs.push_back(c);
+          }
+        }
+      }
+      const artseg::solve::RobustLoss losses[2] = {artseg::solve::RobustLoss::cauchy(0.03),
+                                                   artseg::solve::RobustLoss::huber(0.1)};
+      const Span<const Correspondence> span(pairs.data(), pairs.size());
+      const AlignmentProblem problem(span, losses, frames, type);
+      for (bool with_cost : {true, false}) {
+        artseg::solve::Linearization got(problem.dim(), true, with_cost);
+        problem.evaluate(x, got);
+        artseg::solve::Linearization expected(problem.dim(), true, with_cost);
+        general_loop_evaluate(problem, span, losses, x, expected);
+        CHECK(got.residual_count() == expected.residual_count());
+        CHECK(got.cost() == expected.cost());
+        // Exact equality, element by element (the same operations in the same order).
+        CHECK(got.hessian() == expected.hessian());
+        CHECK(got.gradient() == expected.gradient());
+      }
+    }
+  }
+}
