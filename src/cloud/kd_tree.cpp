@@ -133,16 +133,21 @@ Neighbor KdTree::nearest_below(const Vec3f& query, float bound2) const {
     const size_t right = 2 * node + 2;
     const float left_d2 = box_distance2(nodes_[left], query4);
     const float right_d2 = box_distance2(nodes_[right], query4);
-    const bool left_first = left_d2 <= right_d2;
-    const Pending near = left_first ? Pending{left, lo, mid, left_d2} : Pending{right, mid, hi, right_d2};
-    const Pending far = left_first ? Pending{right, mid, hi, right_d2} : Pending{left, lo, mid, left_d2};
     const float reach2 = best.squared_distance_m2 * kPruneMargin;
-    if (far.box_d2 <= reach2) stack[top++] = far;
-    if (near.box_d2 <= reach2) {
-      node = near.node;
-      lo = near.lo;
-      hi = near.hi;
-      continue;
+    if (left_d2 <= right_d2) {
+      if (right_d2 <= reach2) stack[top++] = Pending{right, mid, hi, right_d2};
+      if (left_d2 <= reach2) {
+        node = left;
+        hi = mid;
+        continue;
+      }
+    } else {
+      if (left_d2 <= reach2) stack[top++] = Pending{left, lo, mid, left_d2};
+      if (right_d2 <= reach2) {
+        node = right;
+        lo = mid;
+        continue;
+      }
     }
     // Neither child is near enough (the far one is not either: near <= far).
     if (!resume()) return best;
