@@ -501,15 +501,6 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     result.timing.segmentation_ms += elapsed_ms(clock_, stage_start);
   }
   if (segmented == 0) return ARTSEG_ERR_NO_SEGMENTATION;
-  stage_start = clock_.now();
-  if (refine::apply_face_prior(background_cloud_, part_flags_.first(background_cloud_.count), settings_.face_prior,
-                               joint)
-          .applied) {
-    // The part once more, at the direction it now has.
-    const size_t resegmented = segment_pass(settings_.candidates, joint, cloud_span);
-    if (resegmented > 0) segmented = resegmented;
-  }
-  result.timing.refinement_ms += elapsed_ms(clock_, stage_start);
   {
     // The part's surface that turned away from the camera: grown over what it left.
     stage_start = clock_.now();

@@ -4,7 +4,6 @@
 #include "align/icp.hpp"
 #include "artseg/artseg.h"
 #include "cloud/frame_cloud.hpp"
-#include "refine/face_prior.hpp"
 #include "refine/refine.hpp"
 #include "segment/axis_band_growth.hpp"
 #include "segment/candidates.hpp"
@@ -27,7 +26,6 @@ struct EstimatorSettings {
   segment::AxisBandSettings axis_band;  // after it: a hinged part's strip along its axis
   segment::HiddenGrowSettings hidden_growth;  // each frame's mask over the faces the reference never saw
   refine::RefineSettings refine;
-  refine::FacePriorSettings face_prior;  // after the refinement: a drawer slides along its front's normal
   int refine_rounds = 2;
   int max_frames = 15;
   size_t max_points_per_frame = 12000;

@@ -1,1 +1,1 @@
-target_sources(artseg_objects PRIVATE face_prior.cpp refine.cpp)
+target_sources(artseg_objects PRIVATE refine.cpp)

@@ -1,1 +1,1 @@
-artseg_add_test(test_refine test_refine.cpp test_face_prior.cpp)
+artseg_add_test(test_refine test_refine.cpp)
