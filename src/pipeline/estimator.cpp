@@ -135,12 +135,8 @@ void Estimator::layout(Arena& arena) {
   const size_t refine_pairs =
       frames * (2 * static_cast<size_t>(settings_.config.refine_max_points) + track::kHandKeypoints);
   pairs_ = arena.allocate<align::Correspondence>(std::max(alignment_pairs, refine_pairs));
-  // The alignment's frames: the reference and up to max_frames used frames.
-  const size_t align_frames = std::min(frames + 1, static_cast<size_t>(align::kMaxAlignFrames));
-  match_hints_.frames = align_frames;
-  match_hints_.queries_per_frame = settings_.max_queries_per_frame;
-  match_hints_.slots =
-      arena.allocate<int32_t>(align::MatchHints::size_for(align_frames, settings_.max_queries_per_frame));
+  // No align::MatchHints: 262 KB for 0.7 % of the estimate's instructions,
+  // and the default config must stay within 24 MB.
   part_flags_ = arena.allocate<uint8_t>(background_capacity);
   refine_flags_ = arena.allocate<uint8_t>(background_capacity);
   cluster_of_ = arena.allocate<int32_t>(background_capacity);
@@ -413,7 +409,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   const int decide_at =
       settings_.icp.local_iterations > 0 ? std::min(settings_.icp.local_iterations, outer) : outer;
   align::IcpReport report;
-  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, 0, decide_at, report, match_hints_);
+  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, 0, decide_at, report);
   result.type_confidence = track.type_confidence;
   geometry::Joint other;
   if (track.type_confidence <= settings_.type_depth_check_max_confidence &&
@@ -422,8 +418,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     fit::initial_states(fit_points_.data(), n_hand, other, fit_states_.data());
     align::JointEstimate other_joint = initial_estimate(other, fit_states_.data());
     align::IcpReport other_report;
-    align::continue_alignment(frame_span, other_joint, settings_.icp, pairs_, 0, decide_at, other_report,
-                              match_hints_);
+    align::continue_alignment(frame_span, other_joint, settings_.icp, pairs_, 0, decide_at, other_report);
     const auto mean_cost = [](const align::IcpReport& r) {
       return r.pair_count > 0 ? r.final_cost / static_cast<double>(r.pair_count) : 1e300;
     };
@@ -450,7 +445,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
       result.type_confidence = 0.5 + 0.5 * (1.0 - track.type_confidence);  // overruled
     }
   }
-  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, decide_at, outer, report, match_hints_);
+  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, decide_at, outer, report);
   result.iterations += static_cast<uint32_t>(report.lm_iterations);
   result.timing.alignment_ms = elapsed_ms(clock_, stage_start);
   if (report.pair_count == 0) return ARTSEG_ERR_NOT_CONVERGED;

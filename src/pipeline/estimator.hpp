@@ -133,7 +133,6 @@ class Estimator {
   Span<double> fit_states_;
   Span<size_t> fit_record_;  // fit point -> record index
   Span<align::Correspondence> pairs_;
-  align::MatchHints match_hints_;  // the alignment's k-d search hints (speed only)
   Span<uint8_t> part_flags_;
   Span<uint8_t> refine_flags_;
   Span<int32_t> cluster_of_;
