@@ -22,8 +22,8 @@ size_t grow_along_axis(const cloud::FrameCloud& reference, const align::JointEst
   if (!settings.enabled || n == 0 || estimate.joint.type != geometry::JointType::kRevolute) return 0;
   const Eigen::Vector3f axis_point = estimate.joint.point.cast<float>();
   const Eigen::Vector3f axis_direction = estimate.joint.direction.cast<float>();
-  // The part's side of the axis: the mean unit direction away from it.
-  // Its extent along the axis.
+  // The part's side of the axis (the mean unit direction away from it) and
+  // its extent along the axis.
   Eigen::Vector3f side = Eigen::Vector3f::Zero();
   float along_low = 1e30f, along_high = -1e30f;
   size_t part_count = 0;
