@@ -188,13 +188,20 @@ typedef struct artseg_config_t {
   double hand_weight_c_m;
   /* Alignment schedule (authors): outer iterations 10, gate 0.5 m -> 0.05 m,
    * the first 7 iterations pair only the reference and adjacent frames,
-   * Cauchy scale 0.03 m; LM iterations per outer iteration 10. */
+   * Cauchy scale 0.03 m; LM iterations per outer iteration 10.
+   * icp_lm_cost_tolerance: an alignment LM run stops early once an accepted
+   * step lowers the cost by at most this fraction of it (default 1e-9: the
+   * runs take their lm_iterations). Looser is faster and changes the
+   * results: on drawer_far_oblique_kinect (30 frames) 1e-6 takes 13 % fewer
+   * instructions per estimate and 1e-4 24 % fewer, and both move catalog
+   * scenes' axis directions by up to 1-5 deg either way (README, Performance). */
   uint32_t icp_iterations;
   double icp_gate_start_m;
   double icp_gate_end_m;
   uint32_t icp_local_iterations;
   double icp_loss_scale_m;
   uint32_t lm_iterations;
+  double icp_lm_cost_tolerance;
   /* 1: point-to-plane residuals where a normal exists (the default); 0: the
    * paper's point-to-point Eq. 5. */
   uint32_t point_to_plane;

@@ -78,8 +78,11 @@ void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, 
                                        solve::RobustLoss::cauchy(schedule.loss_scale_m)};
   solve::LmOptions options;
   options.termination.max_iterations = schedule.lm_iterations;
-  options.termination.relative_cost_tolerance = 1e-9;
+  options.termination.relative_cost_tolerance = schedule.lm_cost_tolerance;
   for (int iteration = first; iteration < end && !report.ran_out_of_pairs; ++iteration) {
+    // Only the schedule's last iteration leaves its normal equations to the
+    // caller (the uncertainty): the others' pairs are made anew.
+    options.final_linearization = iteration == schedule.outer_iterations - 1;
     const bool all_pairs = iteration >= schedule.local_iterations;
     bool truncated = false;
     const size_t count = associate(frames, estimate, all_pairs, gate_at(schedule, iteration),

@@ -30,6 +30,7 @@ struct IcpSchedule {
   double loss_scale_m = 0.03;    // Cauchy scale
   double hand_weight_c_m = 0.2;  // C of Eq. 6
   int lm_iterations = 10;        // LM iterations per outer iteration
+  double lm_cost_tolerance = 1e-9;  // an LM run ends once a step lowers the cost by at most this fraction
   bool point_to_plane = false;   // the paper's point-to-point by default (see correspondence.hpp)
 };
 
@@ -39,7 +40,8 @@ struct IcpReport {
   size_t pair_count = 0;       // pairs in the last outer iteration
   bool pairs_truncated = false;  // the pair buffer filled up in some iteration
   double final_cost = 0.0;
-  solve::LmResult last;        // the last LM run (normal matrix for uncertainty)
+  solve::LmResult last;        // the last LM run (its normal matrix, for the uncertainty, is at
+                               // the solution after the schedule's last iteration only)
   bool ran_out_of_pairs = false;  // an outer iteration found no pairs: the schedule ended there
 };
 

@@ -105,6 +105,7 @@ extern "C" void artseg_config_default(artseg_config_t* config) {
   config->icp_local_iterations = 7;
   config->icp_loss_scale_m = 0.03;
   config->lm_iterations = 10;
+  config->icp_lm_cost_tolerance = 1e-9;
   config->point_to_plane = 1;
   config->segment_tau_first_m = 0.05;  // paper SIII-C
   config->segment_tau_m = 0.03;
@@ -175,6 +176,7 @@ extern "C" artseg_status artseg_config_validate(const artseg_config_t* config, c
   check.count("icp_local_iterations", config->icp_local_iterations, 0, 1000);
   check.positive("icp_loss_scale_m", config->icp_loss_scale_m, 10.0);
   check.count("lm_iterations", config->lm_iterations, 1, 1000);
+  check.in_range("icp_lm_cost_tolerance", config->icp_lm_cost_tolerance, 0.0, 0.5);
   check.count("point_to_plane", config->point_to_plane, 0, 1);
   check.positive("segment_tau_first_m", config->segment_tau_first_m, 10.0);
   check.positive("segment_tau_m", config->segment_tau_m, 10.0);

@@ -28,6 +28,7 @@ EstimatorSettings make_settings(const artseg_config_t& c) {
   s.icp.loss_scale_m = c.icp_loss_scale_m;
   s.icp.hand_weight_c_m = c.hand_weight_c_m;
   s.icp.lm_iterations = static_cast<int>(c.lm_iterations);
+  s.icp.lm_cost_tolerance = c.icp_lm_cost_tolerance;
   s.icp.point_to_plane = c.point_to_plane != 0;
 
   s.candidates.tau_m = c.segment_tau_m;

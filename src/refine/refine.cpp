@@ -153,6 +153,8 @@ align::IcpReport refine_joint(Span<const cloud::FrameCloud* const> frames, Span<
     const align::AlignmentProblem problem(
         Span<const align::Correspondence>(pair_buffer.data(), report.pair_count), losses,
         estimate.frame_count, estimate.joint.type);
+    // Only the last iteration's normal equations are wanted (the uncertainty).
+    options.final_linearization = iteration == settings.iterations - 1;
     report.last = solve::solve_levenberg_marquardt(problem, estimate, options);
     report.lm_iterations += report.last.iterations;
     report.final_cost = report.last.final_cost;

@@ -29,6 +29,16 @@ struct LmOptions {
   // Floor of the diagonal scaling, relative to the largest diagonal entry, so
   // that parameters the data do not constrain are still damped.
   double min_relative_diagonal = 1e-9;
+  // false: the caller does not want the normal equations at the solution
+  // (an ICP iteration whose pairs are made anew next), so the step that ends
+  // the run (the iteration budget spent, or the cost converged) skips the
+  // linearization at its new parameters: normal_matrix, gradient and
+  // residual_count are then those of the last linearization (the previous
+  // parameters), and final_linearized says so. The parameters, costs and
+  // iteration counts are the same as with true; so is the stop reason, except
+  // that a run which spends its budget reports kMaxIterations where the full
+  // run might find the gradient small at its last parameters.
+  bool final_linearization = true;
 };
 
 struct LmResult {
@@ -40,6 +50,9 @@ struct LmResult {
   int residual_count = 0;
   ParamMatrix normal_matrix;  // undamped J^T W J at the solution (for uncertainty)
   ParamVector gradient;       // J^T W r at the solution
+  // normal_matrix and gradient are at the solution (always, unless
+  // LmOptions::final_linearization was false and the last step was accepted).
+  bool final_linearized = true;
 
   bool converged() const { return is_converged(reason); }
 };
@@ -108,14 +121,22 @@ LmResult solve_levenberg_marquardt(const Problem& problem, typename Problem::Par
         const double relative_decrease = (cost - new_cost) / std::max(cost, 1e-300);
         params = candidate;
         cost = new_cost;
+        ++result.accepted_steps;
+        const bool converged = relative_decrease <= stop.relative_cost_tolerance;
+        if (!options.final_linearization && (converged || result.iterations >= stop.max_iterations)) {
+          // The run ends here (the loop's next pass would stop on the budget
+          // before using the normal equations) and nobody wants them.
+          result.reason = converged ? StopReason::kCostConverged : StopReason::kMaxIterations;
+          result.final_linearized = false;
+          break;
+        }
         // The cost at the new parameters is the trial's: only the normal equations.
         lin = Linearization(dim, true, false);
         problem.evaluate(params, lin);
-        ++result.accepted_steps;
         damping *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
         growth = 2.0;
         accepted = true;
-        if (relative_decrease <= stop.relative_cost_tolerance) {
+        if (converged) {
           result.reason = StopReason::kCostConverged;
           break;
         }

@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "align/alignment_problem.hpp"
 #include "align/icp.hpp"
 #include "support/cloud_builder.hpp"
 #include "support/random.hpp"
@@ -312,4 +313,55 @@ TEST_CASE("search hints leave the association and the schedule unchanged, bit fo
     CHECK(with.joint.point == without.joint.point);
     for (size_t k = 0; k < states.size(); ++k) CHECK(with.states_m_or_rad[k] == without.states_m_or_rad[k]);
   }
+}
+
+TEST_CASE("the schedule's last LM run leaves the normal equations at the solution") {
+  // Oracle: the alignment problem of the last iteration's pairs (still in the
+  // buffer), linearized afresh at the final estimate.
+  const Scene scene = door_scene();
+  const Joint truth = Joint::revolute(Vec3(0.0, -1.0, 0.0), Vec3(-0.3, 0.0, 2.0));
+  const std::vector<double> states = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5};
+  Frames frames = make_frames(scene, truth, states);
+  const Span<const AlignFrame> views(frames.views.data(), frames.views.size());
+  const Vec3 tilted = Eigen::AngleAxisd(5.0 * M_PI / 180.0, Vec3::UnitZ()) * truth.direction;
+  JointEstimate estimate = start_from(Joint::revolute(tilted, truth.point + Vec3(0.04, 0, 0.03)), states);
+  std::vector<Correspondence> buffer(200000);
+  const IcpSchedule schedule;
+  const IcpReport report = align_frames(views, estimate, schedule, Span<Correspondence>(buffer.data(), buffer.size()));
+  REQUIRE(report.pair_count > 0);
+  CHECK(report.last.final_linearized);
+  const artseg::solve::RobustLoss losses[2] = {artseg::solve::RobustLoss::cauchy(schedule.loss_scale_m),
+                                               artseg::solve::RobustLoss::cauchy(schedule.loss_scale_m)};
+  const AlignmentProblem problem(Span<const Correspondence>(buffer.data(), report.pair_count), losses,
+                                 estimate.frame_count, estimate.joint.type);
+  artseg::solve::Linearization lin(problem.dim(), true);
+  problem.evaluate(estimate, lin);
+  CHECK(report.last.normal_matrix == lin.hessian());
+  CHECK(report.last.gradient == lin.gradient());
+  CHECK(report.last.residual_count == lin.residual_count());
+  CHECK(report.last.final_cost == lin.cost());
+}
+
+TEST_CASE("a looser LM cost tolerance ends the runs sooner and still recovers the joint") {
+  const Scene scene = door_scene();
+  const Joint truth = Joint::revolute(Vec3(0.0, -1.0, 0.0), Vec3(-0.3, 0.0, 2.0));
+  const std::vector<double> states = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5};
+  Frames frames = make_frames(scene, truth, states);
+  const Span<const AlignFrame> views(frames.views.data(), frames.views.size());
+  const Vec3 tilted = Eigen::AngleAxisd(5.0 * M_PI / 180.0, Vec3::UnitZ()) * truth.direction;
+  const JointEstimate start = start_from(Joint::revolute(tilted, truth.point + Vec3(0.04, 0, 0.03)), states);
+  std::vector<Correspondence> buffer(200000);
+  const Span<Correspondence> pairs(buffer.data(), buffer.size());
+  IcpSchedule tight;
+  CHECK(tight.lm_cost_tolerance == 1e-9);  // the default: the runs take their lm_iterations
+  JointEstimate a = start;
+  const IcpReport full = align_frames(views, a, tight, pairs);
+  IcpSchedule loose;
+  loose.lm_cost_tolerance = 1e-4;
+  JointEstimate b = start;
+  const IcpReport early = align_frames(views, b, loose, pairs);
+  CHECK(early.outer_iterations == full.outer_iterations);
+  CHECK(early.lm_iterations < full.lm_iterations);
+  CHECK(angle_deg(b.joint.direction, truth.direction) < 0.5);
+  for (size_t k = 1; k < states.size(); ++k) CHECK(b.states_m_or_rad[k] == Approx(states[k]).margin(0.01));
 }
