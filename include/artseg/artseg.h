@@ -192,9 +192,10 @@ typedef struct artseg_config_t {
    * icp_lm_cost_tolerance: an alignment LM run stops early once an accepted
    * step lowers the cost by at most this fraction of it (default 1e-9: the
    * runs take their lm_iterations). Looser is faster and changes the
-   * results: on drawer_far_oblique_kinect (30 frames) 1e-6 takes 13 % fewer
-   * instructions per estimate and 1e-4 24 % fewer, and both move catalog
-   * scenes' axis directions by up to 1-5 deg either way (README, Performance). */
+   * results: on drawer_far_oblique_kinect (30 frames) one estimate took
+   * 3.85 G instructions at 1e-9, 3.34 G at 1e-6 and 2.92 G at 1e-4, and both
+   * moved catalog scenes' axis directions by up to 5 deg either way (README,
+   * Performance). */
   uint32_t icp_iterations;
   double icp_gate_start_m;
   double icp_gate_end_m;
