@@ -27,6 +27,39 @@ enum class Vote : uint8_t {
   kUnknown,  // nothing within the first, short search: kNone or kLarge
 };
 
+// Sets bit f of possible[k] for every reference point k that frame f might
+// give a small value (cleared first), from the other side: a small value needs
+// a dynamic point q of frame f whose squared distance to the moved point is
+// below tau^2 (the normal penalty only adds), and the motion keeps distances,
+// so p lies within tau of q moved back, R^T (q - t). Each voting frame's
+// dynamic points are moved back and searched in the reference's tree within
+// tau plus a margin far above the float rounding of either way of moving
+// (about 1e-6 of the coordinates' size, against the margin's 1e-5 and 0.1 mm):
+// a point without a bit cannot be a candidate.
+void mark_possible_small(const cloud::FrameCloud& reference, Span<const cloud::FrameCloud* const> frames,
+                         const FrameMotions& motions, const std::array<bool, align::kMaxAlignFrames>& votes,
+                         int frame_count, float tau_m, Span<uint32_t> possible) {
+  static_assert(align::kMaxAlignFrames <= 32, "one bit per frame in a uint32_t");
+  for (size_t k = 0; k < reference.count; ++k) possible[k] = 0;
+  for (int f = 1; f < frame_count; ++f) {
+    const auto fi = static_cast<size_t>(f);
+    if (!votes[fi]) continue;
+    const cloud::FrameCloud& target = *frames[fi];
+    const Eigen::Matrix3f back_rotation = motions.rotation[fi].transpose();
+    const Eigen::Vector3f& t = motions.translation[fi];
+    const float t_size_m = t.cwiseAbs().maxCoeff();
+    const uint32_t bit = 1u << f;
+    for (size_t j = 0; j < target.count; ++j) {
+      if (target.labels[j] != cloud::PixelLabel::kDynamic) continue;
+      const Eigen::Vector3f& q = target.positions_m[j];
+      const float scale_m = q.cwiseAbs().maxCoeff() + t_size_m;
+      const float radius_m = tau_m * 1.001f + 1e-4f + 1e-5f * scale_m;
+      reference.tree.radius_search(back_rotation * (q - t), radius_m,
+                                   [&](uint32_t index, float) { possible[index] |= bit; });
+    }
+  }
+}
+
 }  // namespace
 
 // The paper's rule, per point: every voting frame gives a value (the squared
@@ -42,9 +75,12 @@ enum class Vote : uint8_t {
 // the answer. With `small` values below tau^2 among `contributed`, the median
 // (index contributed / 2 after sorting) is below tau^2 exactly when
 // contributed / 2 < small.
+//
+// With scratch, the points no frame can give a small value are skipped
+// unsearched (see mark_possible_small): the same flags, fewer searches.
 size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align::JointEstimate& estimate,
                        const CandidateSettings& settings, double min_motion, Span<uint8_t> out_flags,
-                       const Visibility& visibility) {
+                       const Visibility& visibility, Span<uint32_t> scratch) {
   const cloud::FrameCloud& reference = *frames[0];
   const int frame_count = std::min(static_cast<int>(frames.size()), align::kMaxAlignFrames);
   const FrameMotions motions(estimate, frame_count);
@@ -61,6 +97,12 @@ size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align:
   const float short_radius = std::min(search, tau * 1.001f);
   const bool short_is_full = short_radius >= search;
   const auto min_frames = static_cast<size_t>(std::max(settings.min_frames, 1));
+  // The bound needs a small value to mean a dynamic neighbour nearer than
+  // tau: not so when nothing found counts as small (a search radius under
+  // tau) or a negative penalty lowers the value.
+  const bool prune = scratch.size() >= reference.count && !(search * search < tau2) &&
+                     !(settings.normal_penalty_m2 < 0.0);
+  if (prune) mark_possible_small(reference, frames, motions, votes, frame_count, tau, scratch);
 
   // Each frame's last neighbour found: reference points in a row lie near
   // each other, so it bounds the next search (the same answer, found sooner).
@@ -88,39 +130,67 @@ size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align:
     return value < tau2 ? Vote::kSmall : Vote::kLarge;
   };
 
+  uint32_t voting = 0;  // bit f: frame f votes
+  for (int f = 1; f < frame_count; ++f) voting |= votes[static_cast<size_t>(f)] ? 1u << f : 0u;
+  const auto candidate_with = [&](size_t contributed, size_t small) {
+    return contributed >= min_frames && contributed / 2 < small;
+  };
   size_t count = 0;
   for (size_t k = 0; k < reference.count; ++k) {
     out_flags[k] = 0;
+    // The frames that may give a small value (all without the pruning).
+    const uint32_t possible = prune ? scratch[k] & voting : voting;
+    if (possible == 0) continue;  // no frame can give a small value
     const Eigen::Vector3f& normal = reference.normals[k];
     if (normal.squaredNorm() < 0.5f) continue;  // no normal: cannot be judged
     const Eigen::Vector3f& p = reference.positions_m[k];
     size_t small = 0, large = 0, unknown = 0;
     std::array<uint8_t, align::kMaxAlignFrames> unknown_frames{};
-    for (int f = 1; f < frame_count; ++f) {
-      const auto fi = static_cast<size_t>(f);
-      if (!votes[fi]) continue;
+    const auto judge = [&](size_t fi) {
       const Eigen::Vector3f moved = motions.moved(fi, p);
       const Eigen::Vector3f moved_normal = motions.rotation[fi] * normal;
-      if (moved.normalized().dot(moved_normal) > static_cast<float>(settings.grazing_dot)) continue;
-      if (!in_view(visibility, fi, moved, tau)) continue;
+      if (moved.normalized().dot(moved_normal) > static_cast<float>(settings.grazing_dot)) return;
+      if (!in_view(visibility, fi, moved, tau)) return;
       switch (vote(fi, moved, moved_normal, short_radius, short_is_full)) {
         case Vote::kSmall: ++small; break;
         case Vote::kLarge: ++large; break;
-        case Vote::kUnknown: unknown_frames[unknown++] = static_cast<uint8_t>(f); break;
+        case Vote::kUnknown: unknown_frames[unknown++] = static_cast<uint8_t>(fi); break;
         case Vote::kNone: break;
       }
+    };
+    for (int f = 1; f < frame_count; ++f) {
+      if ((possible >> f) & 1u) judge(static_cast<size_t>(f));
     }
     if (small == 0) continue;  // the median cannot be below tau^2
-    const auto candidate_with = [&](size_t contributed) {
-      return contributed >= min_frames && contributed / 2 < small;
-    };
+    // The other voting frames add no small value, only large ones or none:
+    // once every count they can lead to gives the same answer, they need no
+    // search.
+    uint32_t rest = voting & ~possible;
+    size_t rest_count = 0;
+    for (uint32_t r = rest; r != 0; r &= r - 1) ++rest_count;
+    int decided = -1;  // -1: not yet, else the answer
+    for (int f = 1; f < frame_count && rest != 0; ++f) {
+      if (((rest >> f) & 1u) == 0) continue;
+      const size_t fewest = small + large;
+      if (!(fewest / 2 < small)) {
+        decided = 0;
+        break;
+      }
+      if (candidate_with(fewest, small) && candidate_with(fewest + unknown + rest_count, small)) {
+        decided = 1;
+        break;
+      }
+      judge(static_cast<size_t>(f));
+      rest &= ~(1u << f);
+      --rest_count;
+    }
     // The unknown frames add between 0 and `unknown` values, all large. The
     // counts that make a candidate form the range [min_frames, 2 small - 1]:
     // the far search is needed only when that range holds some but not all of
     // the possible counts.
     const size_t fewest = small + large, most = fewest + unknown;
-    bool candidate = candidate_with(fewest) && candidate_with(most);
-    if (!candidate && most >= min_frames && fewest / 2 < small) {
+    bool candidate = decided >= 0 ? decided == 1 : candidate_with(fewest, small) && candidate_with(most, small);
+    if (decided < 0 && !candidate && most >= min_frames && fewest / 2 < small) {
       for (size_t u = 0; u < unknown; ++u) {
         const size_t fi = unknown_frames[u];
         const Eigen::Vector3f moved = motions.moved(fi, p);
@@ -128,7 +198,7 @@ size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align:
         // Nothing lies within tau: any value is large.
         if (vote(fi, moved, moved_normal, search, true) != Vote::kNone) ++large;
       }
-      candidate = candidate_with(small + large);
+      candidate = candidate_with(small + large, small);
     }
     if (candidate) {
       out_flags[k] = 1;

@@ -30,8 +30,11 @@ struct CandidateSettings {
 // marked among its points. Frames whose state is within min_motion of 0 do
 // not vote (they cannot tell a moving part from the static scene).
 // out_flags: one byte per reference point (1 = candidate). Returns the count.
+// scratch (optional, one entry per reference point, overwritten): with it the
+// same flags are found faster, by skipping the points that no frame's dynamic
+// points come near.
 size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align::JointEstimate& estimate,
                        const CandidateSettings& settings, double min_motion, Span<uint8_t> out_flags,
-                       const Visibility& visibility = Visibility{});
+                       const Visibility& visibility = Visibility{}, Span<uint32_t> scratch = Span<uint32_t>());
 
 }  // namespace artseg::segment
