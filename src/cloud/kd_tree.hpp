@@ -86,13 +86,52 @@ class KdTree {
   Neighbor nearest(const Vec3f& query, float max_distance_m, int32_t hint) const;
 
   // Calls visit(index, squared_distance_m2) for every point within radius_m
-  // of query (in tree order, which is deterministic).
+  // of query (in tree order, which is deterministic: depth first, the left
+  // child before the right one; the pending right children on a stack, so
+  // the box test inlines into one loop instead of a recursion).
   template <typename Visit>
   void radius_search(const Vec3f& query, float radius_m, Visit&& visit) const {
     if (count_ == 0) return;
     const float radius2 = radius_m * radius_m;
-    if (box_distance2(nodes_[0], box_query(query)) > radius2 * kPruneMargin) return;
-    radius_recursive(0, 0, count_, query, box_query(query), radius2, visit);
+    const float reach2 = radius2 * kPruneMargin;
+    const Eigen::Array4f query4 = box_query(query);
+    if (box_distance2(nodes_[0], query4) > reach2) return;
+    struct Range {
+      size_t node, lo, hi;
+    };
+    Range stack[kMaxDepth];
+    size_t top = 0;
+    size_t node = 0, lo = 0, hi = count_;
+    while (true) {
+      if (hi - lo <= kLeafSize) {  // a leaf
+        for (size_t k = lo; k < hi; ++k) {
+          const uint32_t index = order_[k];
+          const float d2 = (positions_[index] - query).squaredNorm();
+          if (d2 <= radius2) visit(index, d2);
+        }
+      } else {
+        const size_t mid = lo + (hi - lo) / 2;
+        const size_t left = 2 * node + 1, right = 2 * node + 2;
+        const bool left_near = box_distance2(nodes_[left], query4) <= reach2;
+        const bool right_near = box_distance2(nodes_[right], query4) <= reach2;
+        if (left_near) {
+          if (right_near) stack[top++] = Range{right, mid, hi};
+          node = left;
+          hi = mid;
+          continue;
+        }
+        if (right_near) {
+          node = right;
+          lo = mid;
+          continue;
+        }
+      }
+      if (top == 0) return;
+      const Range& next = stack[--top];
+      node = next.node;
+      lo = next.lo;
+      hi = next.hi;
+    }
   }
 
  private:
@@ -100,26 +139,6 @@ class KdTree {
   // The smallest (squared distance, index) below bound2, or none (best's
   // distance is then bound2).
   Neighbor nearest_below(const Vec3f& query, float bound2) const;
-  template <typename Visit>
-  void radius_recursive(size_t node, size_t lo, size_t hi, const Vec3f& query, const Eigen::Array4f& query4,
-                        float radius2, Visit& visit) const {
-    if (hi - lo <= kLeafSize) {  // a leaf
-      for (size_t k = lo; k < hi; ++k) {
-        const uint32_t index = order_[k];
-        const float d2 = (positions_[index] - query).squaredNorm();
-        if (d2 <= radius2) visit(index, d2);
-      }
-      return;
-    }
-    const size_t mid = lo + (hi - lo) / 2;
-    if (box_distance2(nodes_[2 * node + 1], query4) <= radius2 * kPruneMargin) {
-      radius_recursive(2 * node + 1, lo, mid, query, query4, radius2, visit);
-    }
-    if (box_distance2(nodes_[2 * node + 2], query4) <= radius2 * kPruneMargin) {
-      radius_recursive(2 * node + 2, mid, hi, query, query4, radius2, visit);
-    }
-  }
-
   static constexpr uint8_t kLeafAxis = 3;
   // A cell is searched unless its distance bound exceeds the best by more than
   // float rounding could explain (relative 1e-5 against about 4e-7).

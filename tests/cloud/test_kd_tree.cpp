@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <nanoflann.hpp>
@@ -111,6 +112,32 @@ TEST_CASE("k-d tree radius search returns exactly the points within the radius")
     std::sort(got.begin(), got.end());
     CHECK(got == expected);
   }
+}
+
+TEST_CASE("k-d tree radius search visits in tree order, with the leaf's squared distances") {
+  // Depth first, left before right, covers the ranges of `order` front to
+  // back, and a skipped cell holds no point within the radius: the visits are
+  // the points within the radius in the order the build left them, whatever
+  // the search's traversal (the clustering and growth stages rely on it).
+  std::mt19937_64 rng(78);
+  size_t visits_total = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const Built built(random_cloud(rng, trial == 0 ? 17 : 500 * static_cast<size_t>(trial), trial % 2 == 1));
+    artseg::test::Uniform<float> u(-1.0f, 1.0f);
+    for (int q = 0; q < 200; ++q) {
+      const Vec3f query = random_vec3f(u, rng) + Vec3f(0.0f, 0.0f, 2.0f);
+      const float radius = 0.02f + 0.6f * static_cast<float>(q % 10) / 10.0f;
+      std::vector<std::pair<uint32_t, float>> got, expected;
+      built.tree.radius_search(query, radius, [&](uint32_t i, float d2) { got.emplace_back(i, d2); });
+      for (const uint32_t i : built.order) {
+        const float d2 = (built.points[i] - query).squaredNorm();
+        if (d2 <= radius * radius) expected.emplace_back(i, d2);
+      }
+      CHECK(got == expected);
+      visits_total += got.size();
+    }
+  }
+  CHECK(visits_total > 10000);
 }
 
 TEST_CASE("k-d tree handles duplicates, ties and empty trees deterministically") {
