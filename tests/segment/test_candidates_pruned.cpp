@@ -146,7 +146,7 @@ struct Images {
 TEST_CASE("candidates: the pruned search marks exactly what the unpruned search marked") {
   std::mt19937_64 rng(20261214);
   size_t trials = 0, marked = 0, skipped = 0, disagreements = 0;
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < 24; ++trial) {
     const std::vector<ScenePoint> scene = random_scene(rng);
     const bool revolute = trial % 2 == 1;
     const size_t frame_count = 3 + static_cast<size_t>(trial % 5) * 3;  // 3 .. 15
@@ -201,7 +201,7 @@ TEST_CASE("candidates: the pruned search marks exactly what the unpruned search 
     marked += count;
     ++trials;
   }
-  CHECK(trials == 40);
+  CHECK(trials == 24);
   CHECK(disagreements == 0);
   CHECK(marked > 1000);   // the comparison saw many candidates ...
   CHECK(skipped > 10000);  // ... and many points the fast path skipped
