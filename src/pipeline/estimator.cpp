@@ -13,6 +13,7 @@
 #include "cloud/queries.hpp"
 #include "segment/candidates.hpp"
 #include "segment/clustering.hpp"
+#include "segment/projected_fill.hpp"
 #include "segment/vacated_growth.hpp"
 
 namespace artseg::pipeline {
@@ -647,6 +648,9 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
   segment::grow_mask_over_hidden(view, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
                                  settings_.cloud.labels, camera_, background, T_ref_frame, settings_.hidden_growth,
                                  pixel_scratch_);
+  segment::fill_unmeasured_part(camera_, view, cloud::MaskView{person_mask, camera_.width, camera_.height, mask_stride},
+                                background_cloud_, part_flags_.first(background_cloud_.count), T_ref_frame.inverse(),
+                                settings_.projected_fill, pixel_scratch_);
   const auto w = static_cast<size_t>(camera_.width);
   for (int v = 0; v < camera_.height; ++v) {
     std::memcpy(mask_out + static_cast<size_t>(v) * out_stride, pixel_scratch_.data() + static_cast<size_t>(v) * w, w);

@@ -1,0 +1,159 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "segment/projected_fill.hpp"
+#include "support/cloud_builder.hpp"
+#include "support/mini_scene.hpp"
+
+using artseg::Span;
+using artseg::Vec3;
+using artseg::cloud::Vec3f;
+using namespace artseg::segment;
+
+namespace {
+
+// A thin door panel 2 m in front of the camera (50 x 50 x 0.4 cm, a 1 cm grid of reference
+// points, flagged as the part) before a wall at 3 m (static reference points,
+// not flagged), hinged at its left edge about the vertical and swung 70
+// degrees, near edge-on. The sensor drops the depth of the whole swung panel
+// (grazing), of a 1 px ring around it (a shadow at its silhouette) and of a
+// block of the wall far from it; the ray caster's part mask is the truth.
+struct EdgeOnDoor {
+  artseg::test::MiniScene scene;
+  artseg::test::OwnedCloud reference;
+  std::vector<uint8_t> flags;
+  std::vector<uint16_t> frame_mm;
+  std::vector<uint8_t> part, ring, far_block;
+  double state = 70.0 * M_PI / 180.0;
+
+  EdgeOnDoor() {
+    scene.camera = artseg::test::mini_camera();
+    scene.boxes.push_back({Vec3(0, 0, 3.0), Vec3(3, 3, 0.01), false});         // wall
+    scene.boxes.push_back({Vec3(0, 0, 2.002), Vec3(0.25, 0.25, 0.002), true});  // the panel, front face z = 2
+    scene.joint = artseg::geometry::Joint::revolute(Vec3(0, 1, 0), Vec3(-0.25, 0, 2.0));
+    for (int i = 0; i <= 50; ++i) {
+      for (int j = 0; j <= 50; ++j) {
+        reference.add(Vec3f(-0.25f + 0.01f * static_cast<float>(i), -0.25f + 0.01f * static_cast<float>(j), 2.0f),
+                      Vec3f(0, 0, -1), false);
+        flags.push_back(1);
+      }
+    }
+    for (int i = -40; i <= 40; ++i) {
+      for (int j = -40; j <= 40; ++j) {
+        reference.add(Vec3f(0.03f * static_cast<float>(i), 0.03f * static_cast<float>(j), 2.99f), Vec3f(0, 0, -1),
+                      false);
+        flags.push_back(0);
+      }
+    }
+    reference.finish(0.01f);
+    scene.render(state, frame_mm, part);
+    const int w = scene.camera.width, h = scene.camera.height;
+    const auto pixels = static_cast<size_t>(w * h);
+    ring.assign(pixels, 0);
+    far_block.assign(pixels, 0);
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const size_t k = static_cast<size_t>(v * w + u);
+        if (part[k] != 0) continue;
+        bool next_to_part = false;
+        for (int dv = -1; dv <= 1; ++dv) {
+          for (int du = -1; du <= 1; ++du) {
+            const int nu = u + du, nv = v + dv;
+            if (nu >= 0 && nv >= 0 && nu < w && nv < h && part[static_cast<size_t>(nv * w + nu)] != 0) {
+              next_to_part = true;
+            }
+          }
+        }
+        ring[k] = next_to_part ? 1 : 0;
+        far_block[k] = (u >= 150 && u < 180 && v >= 10 && v < 40) ? 1 : 0;
+      }
+    }
+    for (size_t k = 0; k < pixels; ++k) {
+      if (part[k] != 0 || ring[k] != 0 || far_block[k] != 0) frame_mm[k] = 0;
+    }
+  }
+
+  artseg::cloud::DepthView view() const {
+    return artseg::cloud::DepthView{frame_mm.data(), scene.camera.width, scene.camera.height,
+                                    static_cast<size_t>(scene.camera.width), 0.001};
+  }
+  size_t fill(std::vector<uint8_t>& mask, const artseg::cloud::MaskView& person = artseg::cloud::MaskView{},
+              const ProjectedFillSettings& settings = ProjectedFillSettings{}) const {
+    return fill_unmeasured_part(scene.camera, view(), person, reference.cloud,
+                                Span<const uint8_t>(flags.data(), flags.size()),
+                                artseg::geometry::joint_motion(scene.joint, state), settings,
+                                Span<uint8_t>(mask.data(), mask.size()));
+  }
+};
+
+}  // namespace
+
+TEST_CASE("projected fill: the edge-on panel's pixels without depth are taken, the wall's are not") {
+  const EdgeOnDoor d;
+  size_t part_pixels = 0, ring_pixels = 0, block_pixels = 0;
+  for (size_t k = 0; k < d.part.size(); ++k) {
+    part_pixels += d.part[k] != 0 ? 1u : 0u;
+    ring_pixels += d.ring[k];
+    block_pixels += d.far_block[k];
+  }
+  REQUIRE(part_pixels > 150);  // 70 degrees off the image plane: a narrow strip
+  REQUIRE(ring_pixels > 100);
+  REQUIRE(block_pixels == 900);
+  std::vector<uint8_t> mask(d.part.size(), 0);
+  const size_t added = d.fill(mask);
+  size_t part_taken = 0, ring_taken = 0, other_taken = 0;
+  for (size_t k = 0; k < mask.size(); ++k) {
+    CHECK((mask[k] == 0 || mask[k] == 255));
+    if (mask[k] == 0) continue;
+    CHECK(d.frame_mm[k] == 0);  // only pixels without depth
+    if (d.part[k] != 0) {
+      ++part_taken;
+    } else if (d.ring[k] != 0) {
+      ++ring_taken;
+    } else {
+      ++other_taken;  // the far block, or anything else: the wall points are not the part
+    }
+  }
+  CHECK(added == part_taken + ring_taken + other_taken);
+  CHECK(part_taken >= part_pixels * 95 / 100);
+  CHECK(other_taken == 0);
+  // Splats reach half a voxel past the outermost part points: some silhouette
+  // pixels are taken, a small share of the ring.
+  CHECK(ring_taken * 5 <= ring_pixels);
+}
+
+TEST_CASE("projected fill: pixels with depth, already on the part or under the person mask are left alone") {
+  const EdgeOnDoor d;
+  const auto pixels = d.part.size();
+  std::vector<uint8_t> mask(pixels, 0);
+  // The person mask covers the panel's upper half (the hand in front of it).
+  const int w = d.scene.camera.width;
+  std::vector<uint8_t> person(pixels, 0);
+  for (size_t k = 0; k < pixels; ++k) person[k] = (static_cast<int>(k) / w) < 72 ? 255 : 0;
+  const artseg::cloud::MaskView person_view{person.data(), w, d.scene.camera.height, static_cast<size_t>(w)};
+  d.fill(mask, person_view);
+  size_t lower_part = 0, lower_taken = 0;
+  for (size_t k = 0; k < pixels; ++k) {
+    if (person[k] != 0) {
+      CHECK(mask[k] == 0);
+    } else if (d.part[k] != 0) {
+      ++lower_part;
+      lower_taken += mask[k] != 0 ? 1u : 0u;
+    }
+  }
+  CHECK(lower_part > 50);
+  CHECK(lower_taken >= lower_part * 95 / 100);
+  // A second fill adds nothing: every pixel it could take is taken.
+  CHECK(d.fill(mask, person_view) == 0);
+}
+
+TEST_CASE("projected fill: off, the mask is unchanged") {
+  const EdgeOnDoor d;
+  std::vector<uint8_t> mask(d.part.size(), 0);
+  ProjectedFillSettings off;
+  off.enabled = false;
+  CHECK(d.fill(mask, artseg::cloud::MaskView{}, off) == 0);
+  for (uint8_t m : mask) CHECK(m == 0);
+}
