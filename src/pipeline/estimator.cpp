@@ -649,7 +649,7 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
                                  settings_.cloud.labels, camera_, background, T_ref_frame, settings_.hidden_growth,
                                  pixel_scratch_);
   segment::fill_unmeasured_part(camera_, view, cloud::MaskView{person_mask, camera_.width, camera_.height, mask_stride},
-                                background_cloud_, part_flags_.first(background_cloud_.count), T_ref_frame.inverse(),
+                                settings_.cloud.labels, background_cloud_, part_flags_.first(background_cloud_.count), T_ref_frame.inverse(),
                                 settings_.projected_fill, pixel_scratch_);
   const auto w = static_cast<size_t>(camera_.width);
   for (int v = 0; v < camera_.height; ++v) {

@@ -3,50 +3,100 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cloud/depth_noise.hpp"
+
 namespace artseg::segment {
+namespace {
+
+// Mask values while filling: kPredicted marks a pixel the splats cover,
+// kDropped one of those on the prediction's rim (both end as 255 or 0).
+constexpr uint8_t kPart = 255;
+constexpr uint8_t kPredicted = 2;
+constexpr uint8_t kDropped = 3;
+
+}  // namespace
 
 size_t fill_unmeasured_part(const geometry::PinholeCamera& camera, const cloud::DepthView& depth,
-                            const cloud::MaskView& person, const cloud::FrameCloud& reference,
-                            Span<const uint8_t> part_flags, const geometry::RigidMotion& T_frame_ref,
-                            const ProjectedFillSettings& settings, Span<uint8_t> mask) {
+                            const cloud::MaskView& person, const cloud::LabelSettings& range,
+                            const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
+                            const geometry::RigidMotion& T_frame_ref, const ProjectedFillSettings& settings,
+                            Span<uint8_t> mask) {
   if (!settings.enabled || depth.width <= 0 || depth.height <= 0) return 0;
   const Eigen::Matrix3f rotation = T_frame_ref.rotation.cast<float>();
   const Eigen::Vector3f translation = T_frame_ref.translation.cast<float>();
-  const auto width = static_cast<size_t>(depth.width);
+  const int w = depth.width, h = depth.height;
+  const auto width = static_cast<size_t>(w);
   const double focal_px = std::max(camera.fx, camera.fy);
-  size_t added = 0;
-  for (size_t k = 0; k < reference.count && k < part_flags.size(); ++k) {
-    if (part_flags[k] == 0) continue;
-    const Eigen::Vector3f p = rotation * reference.positions_m[k] + translation;
-    if (!(p.z() > 0.0f)) continue;
-    const double edge_m =
-        reference.labels[k] == cloud::PixelLabel::kDynamic ? reference.dynamic_voxel_m : reference.voxel_m;
-    const double radius_px =
-        std::min(settings.max_radius_px, settings.radius_factor * focal_px * edge_m / static_cast<double>(p.z()));
-    const Eigen::Vector2d centre = camera.project(p.cast<double>());
-    if (!std::isfinite(centre.x()) || !std::isfinite(centre.y())) continue;
-    // The pixels whose centres lie within radius_px of the projection (the
-    // nearest pixel always: a far point still covers the pixel it falls in).
-    const double reach = std::max(radius_px, 0.5);
-    const double u_low = std::ceil(centre.x() - reach), u_high = std::floor(centre.x() + reach);
-    const double v_low = std::ceil(centre.y() - reach), v_high = std::floor(centre.y() + reach);
-    if (u_high < 0.0 || v_high < 0.0 || u_low >= depth.width || v_low >= depth.height) continue;
-    const int u0 = static_cast<int>(std::max(u_low, 0.0));
-    const int u1 = static_cast<int>(std::min(u_high, static_cast<double>(depth.width - 1)));
-    const int v0 = static_cast<int>(std::max(v_low, 0.0));
-    const int v1 = static_cast<int>(std::min(v_high, static_cast<double>(depth.height - 1)));
-    const double reach2 = reach * reach;
-    for (int v = v0; v <= v1; ++v) {
-      const double dv = static_cast<double>(v) - centre.y();
-      for (int u = u0; u <= u1; ++u) {
-        const double du = static_cast<double>(u) - centre.x();
-        if (du * du + dv * dv > reach2) continue;
-        const size_t pixel = static_cast<size_t>(v) * width + static_cast<size_t>(u);
-        if (mask[pixel] != 0 || depth.at(u, v) != 0) continue;
-        if (person.present() && person.at(u, v)) continue;
-        mask[pixel] = 255;
-        ++added;
+  // Calls visit(u, v, pixel, z_m) for every pixel of every part point's
+  // splat: the pixels whose centres lie within the splat radius of the
+  // point's projection (the nearest pixel always: a far point still covers
+  // the pixel it falls in); z_m is the point's depth in the frame.
+  const auto for_each_splat_pixel = [&](const auto& visit) {
+    for (size_t k = 0; k < reference.count && k < part_flags.size(); ++k) {
+      if (part_flags[k] == 0) continue;
+      const Eigen::Vector3f p = rotation * reference.positions_m[k] + translation;
+      if (!(p.z() > 0.0f)) continue;
+      const double edge_m =
+          reference.labels[k] == cloud::PixelLabel::kDynamic ? reference.dynamic_voxel_m : reference.voxel_m;
+      const double radius_px =
+          std::min(settings.max_radius_px, settings.radius_factor * focal_px * edge_m / static_cast<double>(p.z()));
+      const Eigen::Vector2d centre = camera.project(p.cast<double>());
+      if (!std::isfinite(centre.x()) || !std::isfinite(centre.y())) continue;
+      const double reach = std::max(radius_px, 0.5);
+      const double u_low = std::ceil(centre.x() - reach), u_high = std::floor(centre.x() + reach);
+      const double v_low = std::ceil(centre.y() - reach), v_high = std::floor(centre.y() + reach);
+      if (u_high < 0.0 || v_high < 0.0 || u_low >= w || v_low >= h) continue;
+      const int u0 = static_cast<int>(std::max(u_low, 0.0));
+      const int u1 = static_cast<int>(std::min(u_high, static_cast<double>(w - 1)));
+      const int v0 = static_cast<int>(std::max(v_low, 0.0));
+      const int v1 = static_cast<int>(std::min(v_high, static_cast<double>(h - 1)));
+      const double reach2 = reach * reach;
+      for (int v = v0; v <= v1; ++v) {
+        const double dv = static_cast<double>(v) - centre.y();
+        for (int u = u0; u <= u1; ++u) {
+          const double du = static_cast<double>(u) - centre.x();
+          if (du * du + dv * dv > reach2) continue;
+          visit(u, v, static_cast<size_t>(v) * width + static_cast<size_t>(u), p.z());
+        }
       }
+    }
+  };
+  // Pass 1: the covered pixels without depth, not under the person mask.
+  for_each_splat_pixel([&](int u, int v, size_t pixel, float) {
+    if (mask[pixel] != 0 || depth.at(u, v) != 0) return;
+    if (person.present() && person.at(u, v)) return;
+    mask[pixel] = kPredicted;
+  });
+  // Pass 2, the rim: a covered pixel next to (4-neighbourhood) one neither on
+  // the part nor covered that sees past the part (no depth, or depth beyond
+  // the covering point's by more than the static threshold) is dropped. Splats
+  // reach past the part's outermost points, and the sensor drops the depth
+  // at the part's silhouette: there the room seen past the part's edge would
+  // be taken. A neighbour measured on the predicted surface (a part pixel the
+  // mask missed) or in front of it (an occluder) does not make a rim.
+  if (settings.drop_rim) {
+    for_each_splat_pixel([&](int u, int v, size_t pixel, float z_m) {
+      if (mask[pixel] != kPredicted) return;
+      const auto threshold_m = static_cast<float>(
+          cloud::static_threshold_m(z_m, range.static_min_threshold_m, range.static_sigma_factor));
+      const auto sees_past = [&](int nu, int nv) {
+        if (nu < 0 || nv < 0 || nu >= w || nv >= h) return false;
+        if (mask[static_cast<size_t>(nv) * width + static_cast<size_t>(nu)] != 0) return false;
+        const float z_seen_m = cloud::depth_or_zero_m(depth.at(nu, nv), depth.unit_m, range);
+        return z_seen_m <= 0.0f || z_seen_m > z_m + threshold_m;
+      };
+      if (sees_past(u - 1, v) || sees_past(u + 1, v) || sees_past(u, v - 1) || sees_past(u, v + 1)) {
+        mask[pixel] = kDropped;
+      }
+    });
+  }
+  size_t added = 0;
+  for (size_t k = 0; k < width * static_cast<size_t>(h); ++k) {
+    if (mask[k] == kPredicted) {
+      mask[k] = kPart;
+      ++added;
+    } else if (mask[k] == kDropped) {
+      mask[k] = 0;
     }
   }
   return added;

@@ -5,8 +5,11 @@
 // frame by the frame's state, T(J, m_f) (Eq. 1-3), and splatted into the
 // image, predict where the part is; a pixel the prediction covers that has no
 // depth (nothing measured contradicts it) is taken as the part, unless the
-// person mask covers it (the hand and the arm stand in front of the part).
-// Pixels with depth are left to part_mask() and grow_mask_over_hidden().
+// person mask covers it (the hand and the arm stand in front of the part),
+// or it lies on the prediction's rim next to a pixel that sees past the part
+// (the sensor drops the depth at the part's silhouette too, where the room
+// behind is the first hit). Pixels with depth are left to part_mask() and
+// grow_mask_over_hidden().
 #pragma once
 
 #include <cstdint>
@@ -23,23 +26,33 @@ struct ProjectedFillSettings {
   bool enabled = true;
   // A reference point stands for a voxel of edge e (the cloud's voxel_m, or
   // dynamic_voxel_m for a dynamic point); at depth z it covers the pixels
-  // within radius_factor * fx * e / z of its projection. 0.5: half the voxel,
-  // the points' spacing seen face-on, so neighbouring splats meet and a splat
-  // reaches about half a voxel past the part's outermost points.
-  double radius_factor = 0.5;
-  // Splat radius bounds, pixels (a point very near the camera must not paint
-  // a large disc; a far one still paints its own pixel).
+  // within radius_factor * fx * e / z of its projection. 1.0: a whole voxel,
+  // so that splats of points spread apart at a grazing view, or missing
+  // around a hole in the segmentation, still meet; the rim rule takes back
+  // what this reaches past the part's silhouette. The catalog (IoU median,
+  // with the rim rule): 0.5 0.790, 0.71 0.794, 1.0 0.795, 1.4 and 2.0 lose on
+  // door_far_above_azure.
+  double radius_factor = 1.0;
+  // Splat radius bound, pixels (a point very near the camera must not paint
+  // a large disc).
   double max_radius_px = 6.0;
+  // Covered pixels next to one that sees past the part are not taken (the
+  // prediction's rim, 1 px; fill_unmeasured_part). Without it the catalog's
+  // IoU median is 0.807 at radius 0.71 (lids and ovens gain 0.005-0.02), but
+  // door_far_above_azure loses 0.005 (its free edge against the room).
+  bool drop_rim = true;
 };
 
 // mask: the frame's part mask (255 = part, 0 = not), grown in place; returns
 // the pixels added. depth is the frame's image (0 = no measurement), person
-// its person mask (may be absent), T_frame_ref moves reference points into the
+// its person mask (may be absent), range the labels' depth range and static
+// threshold (depth_noise.hpp), T_frame_ref moves reference points into the
 // frame, T(J, m_f). Only reference points with part_flags set are splatted.
 // Deterministic; no allocation; cost O(part points * splat area).
 size_t fill_unmeasured_part(const geometry::PinholeCamera& camera, const cloud::DepthView& depth,
-                            const cloud::MaskView& person, const cloud::FrameCloud& reference,
-                            Span<const uint8_t> part_flags, const geometry::RigidMotion& T_frame_ref,
-                            const ProjectedFillSettings& settings, Span<uint8_t> mask);
+                            const cloud::MaskView& person, const cloud::LabelSettings& range,
+                            const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
+                            const geometry::RigidMotion& T_frame_ref, const ProjectedFillSettings& settings,
+                            Span<uint8_t> mask);
 
 }  // namespace artseg::segment

@@ -81,7 +81,7 @@ struct EdgeOnDoor {
   }
   size_t fill(std::vector<uint8_t>& mask, const artseg::cloud::MaskView& person = artseg::cloud::MaskView{},
               const ProjectedFillSettings& settings = ProjectedFillSettings{}) const {
-    return fill_unmeasured_part(scene.camera, view(), person, reference.cloud,
+    return fill_unmeasured_part(scene.camera, view(), person, artseg::cloud::LabelSettings{}, reference.cloud,
                                 Span<const uint8_t>(flags.data(), flags.size()),
                                 artseg::geometry::joint_motion(scene.joint, state), settings,
                                 Span<uint8_t>(mask.data(), mask.size()));
@@ -117,11 +117,16 @@ TEST_CASE("projected fill: the edge-on panel's pixels without depth are taken, t
     }
   }
   CHECK(added == part_taken + ring_taken + other_taken);
-  CHECK(part_taken >= part_pixels * 95 / 100);
+  // The panel's own rim (covered pixels next to the wall) is dropped too: a
+  // narrow strip loses its outermost pixels where they border the ring's
+  // outer side; the rest is taken.
+  CHECK(part_taken >= part_pixels * 90 / 100);
   CHECK(other_taken == 0);
-  // Splats reach half a voxel past the outermost part points: some silhouette
-  // pixels are taken, a small share of the ring.
-  CHECK(ring_taken * 5 <= ring_pixels);
+  // Splats reach a voxel past the outermost part points; the rim rule drops
+  // covered pixels next to the wall seen past the panel: the shadow ring
+  // around the silhouette is not taken, but for a ring pixel whose four
+  // neighbours are all covered or without depth (measured: 2 of 140).
+  CHECK(ring_taken * 50 <= ring_pixels);
 }
 
 TEST_CASE("projected fill: pixels with depth, already on the part or under the person mask are left alone") {
@@ -144,7 +149,7 @@ TEST_CASE("projected fill: pixels with depth, already on the part or under the p
     }
   }
   CHECK(lower_part > 50);
-  CHECK(lower_taken >= lower_part * 95 / 100);
+  CHECK(lower_taken >= lower_part * 90 / 100);
   // A second fill adds nothing: every pixel it could take is taken.
   CHECK(d.fill(mask, person_view) == 0);
 }
@@ -156,4 +161,66 @@ TEST_CASE("projected fill: off, the mask is unchanged") {
   off.enabled = false;
   CHECK(d.fill(mask, artseg::cloud::MaskView{}, off) == 0);
   for (uint8_t m : mask) CHECK(m == 0);
+}
+
+namespace {
+
+// The panel face-on (state 0) with its depth measured, except in a hole of
+// 12 x 12 px in its middle and a band of 6 px straddling its right edge (3 px
+// on the panel, 3 px on the wall 1 m behind it).
+struct HoledPanel {
+  EdgeOnDoor d;
+  std::vector<uint8_t> hole, band;
+
+  HoledPanel() {
+    d.state = 0.0;
+    d.scene.render(0.0, d.frame_mm, d.part);
+    const int w = d.scene.camera.width, h = d.scene.camera.height;
+    const auto pixels = static_cast<size_t>(w * h);
+    hole.assign(pixels, 0);
+    band.assign(pixels, 0);
+    int right_edge = 0;  // the panel's last column on the image's middle row
+    for (int u = 0; u < w; ++u) {
+      if (d.part[static_cast<size_t>((h / 2) * w + u)] != 0) right_edge = u;
+    }
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const size_t k = static_cast<size_t>(v * w + u);
+        hole[k] = (std::abs(u - w / 2) < 6 && std::abs(v - h / 2) < 6) ? 1 : 0;
+        band[k] = (u > right_edge - 3 && u <= right_edge + 3 && std::abs(v - h / 2) < 20) ? 1 : 0;
+        if (hole[k] != 0 || band[k] != 0) d.frame_mm[k] = 0;
+      }
+    }
+  }
+};
+
+}  // namespace
+
+TEST_CASE("projected fill: a hole in the panel's depth is taken whole, the room past its edge is not") {
+  const HoledPanel p;
+  // The measured part pixels are on the mask already (as from part_mask()).
+  std::vector<uint8_t> mask(p.d.part.size(), 0);
+  for (size_t k = 0; k < mask.size(); ++k) mask[k] = (p.d.part[k] != 0 && p.d.frame_mm[k] != 0) ? 255 : 0;
+  p.d.fill(mask);
+  size_t hole_pixels = 0, hole_taken = 0, band_part = 0, band_part_taken = 0, band_wall_taken = 0;
+  for (size_t k = 0; k < mask.size(); ++k) {
+    if (p.hole[k] != 0) {
+      ++hole_pixels;
+      hole_taken += mask[k] != 0 ? 1u : 0u;
+    }
+    if (p.band[k] != 0 && p.d.part[k] != 0) {
+      ++band_part;
+      band_part_taken += mask[k] != 0 ? 1u : 0u;
+    }
+    if (p.band[k] != 0 && p.d.part[k] == 0) band_wall_taken += mask[k] != 0 ? 1u : 0u;
+  }
+  REQUIRE(hole_pixels == 121);
+  REQUIRE(band_part == 3 * 39);
+  // Inside the panel no covered pixel borders one that sees past it.
+  CHECK(hole_taken == hole_pixels);
+  // At the edge, the covered pixels next to the wall (or to an uncovered
+  // pixel without depth) are the rim: the wall's pixels are never taken, the
+  // panel's outermost column of the band may be lost.
+  CHECK(band_wall_taken == 0);
+  CHECK(band_part_taken >= 2 * 39);
 }
