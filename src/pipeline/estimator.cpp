@@ -13,6 +13,7 @@
 #include "cloud/queries.hpp"
 #include "segment/candidates.hpp"
 #include "segment/clustering.hpp"
+#include "segment/mask_state.hpp"
 #include "segment/projected_fill.hpp"
 #include "segment/vacated_growth.hpp"
 
@@ -639,7 +640,13 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
   const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
   cloud::label_pixels(view, background, cloud::MaskView{person_mask, camera_.width, camera_.height, mask_stride},
                       settings_.cloud.labels, pixel_scratch_, labels_);
-  const geometry::RigidMotion T_ref_frame = geometry::joint_motion(solution_.joint.joint, -state);
+  // The state the mask is drawn at: the reported one, or one the frame's
+  // depth agrees with clearly better (mask_state.hpp).
+  const double mask_at = segment::mask_state(camera_, view, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()),
+                                             settings_.cloud.labels, background_cloud_,
+                                             part_flags_.first(background_cloud_.count), solution_.joint.joint, state,
+                                             settings_.mask_state);
+  const geometry::RigidMotion T_ref_frame = geometry::joint_motion(solution_.joint.joint, -mask_at);
   // The mask is computed densely into pixel_scratch_, then copied with the caller's stride.
   segment::part_mask(view, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
                      settings_.cloud.labels, background_cloud_, part_flags_.first(background_cloud_.count),

@@ -1,0 +1,95 @@
+#include "segment/mask_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cloud/depth_noise.hpp"
+
+namespace artseg::segment {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+double mask_state(const geometry::PinholeCamera& camera, const cloud::DepthView& depth,
+                  Span<const cloud::PixelLabel> labels, const cloud::LabelSettings& range,
+                  const cloud::FrameCloud& reference, Span<const uint8_t> part_flags, const geometry::Joint& joint,
+                  double state, const MaskStateSettings& settings) {
+  if (!settings.enabled || settings.max_points == 0 || depth.width <= 0 || depth.height <= 0) return state;
+  const bool revolute = joint.type == geometry::JointType::kRevolute;
+  if (!revolute && !settings.prismatic) return state;
+  const size_t count = std::min(reference.count, part_flags.size());
+  size_t part_points = 0;
+  for (size_t k = 0; k < count; ++k) part_points += part_flags[k] != 0 ? 1u : 0u;
+  if (part_points == 0) return state;
+  const size_t stride = (part_points + settings.max_points - 1) / settings.max_points;
+  const auto width = static_cast<size_t>(depth.width);
+
+  // The score of state m over every stride-th part point.
+  size_t scored = 0;
+  const auto score = [&](double m) {
+    const geometry::RigidMotion T_frame_ref = geometry::joint_motion(joint, m);
+    const Eigen::Matrix3f rotation = T_frame_ref.rotation.cast<float>();
+    const Eigen::Vector3f translation = T_frame_ref.translation.cast<float>();
+    double total = 0.0;
+    size_t seen = 0, n = 0;
+    for (size_t k = 0; k < count; ++k) {
+      if (part_flags[k] == 0) continue;
+      if (seen++ % stride != 0) continue;
+      ++n;
+      const Eigen::Vector3f p = rotation * reference.positions_m[k] + translation;
+      if (!(p.z() > 0.0f)) continue;
+      const Eigen::Vector2d px = camera.project(p.cast<double>());
+      const double u = std::floor(px.x() + 0.5), v = std::floor(px.y() + 0.5);
+      if (!(u >= 0.0 && v >= 0.0 && u < depth.width && v < depth.height)) continue;
+      const auto iu = static_cast<int>(u), iv = static_cast<int>(v);
+      const size_t pixel = static_cast<size_t>(iv) * width + static_cast<size_t>(iu);
+      const cloud::PixelLabel label = labels[pixel];
+      if (label == cloud::PixelLabel::kInvalid || label == cloud::PixelLabel::kPerson) continue;
+      const double z_seen_m = cloud::depth_or_zero_m(depth.at(iu, iv), depth.unit_m, range);
+      if (z_seen_m <= 0.0) continue;
+      const double z_m = static_cast<double>(p.z());
+      const double threshold_m = cloud::static_threshold_m(z_m, range.static_min_threshold_m, range.static_sigma_factor);
+      const double off = (z_seen_m - z_m) / threshold_m;
+      if (std::abs(off) <= 1.0) {
+        total += 1.0 - off * off;  // peaked at the surface, so a plateau of states does not tie
+      } else if (off > 1.0) {
+        total -= 1.0;
+      }
+    }
+    scored = n;
+    return total;
+  };
+
+  const double to_state = revolute ? kPi / 180.0 : 1.0;
+  const double half_width = (revolute ? settings.revolute_half_width_deg : settings.prismatic_half_width_m) * to_state;
+  const double coarse = (revolute ? settings.revolute_coarse_step_deg : settings.prismatic_coarse_step_m) * to_state;
+  const double fine = (revolute ? settings.revolute_fine_step_deg : settings.prismatic_fine_step_m) * to_state;
+  if (!(coarse > 0.0) || !(fine > 0.0) || !(half_width > 0.0)) return state;
+
+  const double reported = score(state);
+  double best_score = reported;
+  double best = state;
+  // Scans centre +- half at step, keeping the first best (the scan runs
+  // outward from the centre, so ties go to the state nearest it).
+  const auto scan = [&](double centre, double half, double step) {
+    const auto steps = static_cast<int>(std::floor(half / step + 1e-9));
+    for (int i = 1; i <= steps; ++i) {
+      for (int sign = -1; sign <= 1; sign += 2) {
+        const double m = centre + sign * i * step;
+        const double s = score(m);
+        if (s > best_score) {
+          best_score = s;
+          best = m;
+        }
+      }
+    }
+  };
+  scan(state, half_width, coarse);
+  scan(best, coarse, fine);
+  const double margin = settings.min_gain_fraction * static_cast<double>(scored);
+  return best_score - reported > margin ? best : state;
+}
+
+}  // namespace artseg::segment
