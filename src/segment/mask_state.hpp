@@ -39,8 +39,9 @@ struct MaskStateSettings {
   double prismatic_half_width_m = 0.06;
   double prismatic_coarse_step_m = 0.01;
   double prismatic_fine_step_m = 0.00125;
-  // Scored points, at most (an even stride over the part's points).
-  size_t max_points = 1500;
+  // Scored points, at most (an even stride over the part's points; the
+  // catalog scores the same with 600 as with 1500, at 40 % of the cost).
+  size_t max_points = 600;
   // The scan's best replaces the reported state only when its score exceeds
   // the reported state's by this fraction of the scored points. The catalog
   // (IoU median): 0.03 0.819, 0.05 0.818, 0.1 0.816 (lid_chest_above_kinect
