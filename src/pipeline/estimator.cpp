@@ -642,10 +642,10 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
                       settings_.cloud.labels, pixel_scratch_, labels_);
   // The state the mask is drawn at: the reported one, or one the frame's
   // depth agrees with clearly better (mask_state.hpp).
-  const double mask_at = segment::mask_state(camera_, view, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()),
-                                             settings_.cloud.labels, background_cloud_,
-                                             part_flags_.first(background_cloud_.count), solution_.joint.joint, state,
-                                             settings_.mask_state);
+  const Span<const cloud::PixelLabel> labels(labels_.data(), labels_.size());
+  const Span<const uint8_t> part_flags = part_flags_.first(background_cloud_.count);
+  const double mask_at = segment::mask_state(camera_, view, labels, settings_.cloud.labels, background_cloud_,
+                                             part_flags, solution_.joint.joint, state, settings_.mask_state);
   const geometry::RigidMotion T_ref_frame = geometry::joint_motion(solution_.joint.joint, -mask_at);
   // The mask is computed densely into pixel_scratch_, then copied with the caller's stride.
   segment::part_mask(view, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
@@ -655,9 +655,9 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
   segment::grow_mask_over_hidden(view, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
                                  settings_.cloud.labels, camera_, background, T_ref_frame, settings_.hidden_growth,
                                  pixel_scratch_);
-  segment::fill_unmeasured_part(camera_, view, cloud::MaskView{person_mask, camera_.width, camera_.height, mask_stride},
-                                settings_.cloud.labels, background_cloud_, part_flags_.first(background_cloud_.count), T_ref_frame.inverse(),
-                                settings_.projected_fill, pixel_scratch_);
+  const cloud::MaskView person{person_mask, camera_.width, camera_.height, mask_stride};
+  segment::fill_unmeasured_part(camera_, view, person, settings_.cloud.labels, background_cloud_, part_flags,
+                                T_ref_frame.inverse(), settings_.projected_fill, pixel_scratch_);
   const auto w = static_cast<size_t>(camera_.width);
   for (int v = 0; v < camera_.height; ++v) {
     std::memcpy(mask_out + static_cast<size_t>(v) * out_stride, pixel_scratch_.data() + static_cast<size_t>(v) * w, w);

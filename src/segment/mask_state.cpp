@@ -50,7 +50,8 @@ double mask_state(const geometry::PinholeCamera& camera, const cloud::DepthView&
       const double z_seen_m = cloud::depth_or_zero_m(depth.at(iu, iv), depth.unit_m, range);
       if (z_seen_m <= 0.0) continue;
       const double z_m = static_cast<double>(p.z());
-      const double threshold_m = cloud::static_threshold_m(z_m, range.static_min_threshold_m, range.static_sigma_factor);
+      const double threshold_m =
+          cloud::static_threshold_m(z_m, range.static_min_threshold_m, range.static_sigma_factor);
       const double off = (z_seen_m - z_m) / threshold_m;
       if (std::abs(off) <= 1.0) {
         total += 1.0 - off * off;  // peaked at the surface, so a plateau of states does not tie
