@@ -463,7 +463,11 @@ ARTSEG_API artseg_status artseg_frame_state(const artseg_estimator* estimator, s
 
 /* The part mask (255 = part, 0 = not) of pushed frame frame_index from the last
  * estimate, into height rows of mask_stride bytes. Buffered frames only:
- * ARTSEG_ERR_FRAME_NOT_BUFFERED otherwise (use artseg_mask_from_depth). */
+ * ARTSEG_ERR_FRAME_NOT_BUFFERED otherwise (use artseg_mask_from_depth).
+ * For a revolute joint the mask is drawn at the state, within 12 degrees of
+ * the frame's state, that the frame's depth agrees with clearly best (the
+ * state of an unbuffered frame is only interpolated from its hand); the
+ * reported state (artseg_frame_state, result.json) is not changed by it. */
 ARTSEG_API artseg_status artseg_frame_mask(artseg_estimator* estimator, size_t frame_index,
                                            uint8_t* mask_out, size_t mask_stride);
 
