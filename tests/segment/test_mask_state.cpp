@@ -5,6 +5,7 @@
 
 #include "cloud/labels.hpp"
 #include "segment/mask_state.hpp"
+#include "panel_reference.hpp"
 #include "support/cloud_builder.hpp"
 #include "support/mini_scene.hpp"
 
@@ -37,20 +38,7 @@ struct SwungPanel {
     scene.boxes.push_back({Vec3(0, 0, 3.0), Vec3(3, 3, 0.01), false});
     scene.boxes.push_back({Vec3(0, 0, 2.002), Vec3(0.25, 0.25, 0.002), true});
     scene.joint = joint;
-    for (int i = 0; i <= 50; ++i) {
-      for (int j = 0; j <= 50; ++j) {
-        reference.add(Vec3f(-0.25f + 0.01f * static_cast<float>(i), -0.25f + 0.01f * static_cast<float>(j), 2.0f),
-                      Vec3f(0, 0, -1), false);
-        flags.push_back(1);
-      }
-    }
-    for (int i = -30; i <= 30; ++i) {
-      for (int j = -30; j <= 30; ++j) {
-        reference.add(Vec3f(0.04f * static_cast<float>(i), 0.04f * static_cast<float>(j), 2.99f), Vec3f(0, 0, -1),
-                      false);
-        flags.push_back(0);
-      }
-    }
+    artseg::test::add_panel_and_wall(reference, flags, 30, 0.04f);
     reference.finish(0.01f);
     scene.render(0.0, background_mm, unused);
     scene.render(true_state, frame_mm, unused);

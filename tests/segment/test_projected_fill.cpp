@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "segment/projected_fill.hpp"
+#include "panel_reference.hpp"
 #include "support/cloud_builder.hpp"
 #include "support/mini_scene.hpp"
 
@@ -33,20 +34,7 @@ struct EdgeOnDoor {
     scene.boxes.push_back({Vec3(0, 0, 3.0), Vec3(3, 3, 0.01), false});         // wall
     scene.boxes.push_back({Vec3(0, 0, 2.002), Vec3(0.25, 0.25, 0.002), true});  // the panel, front face z = 2
     scene.joint = artseg::geometry::Joint::revolute(Vec3(0, 1, 0), Vec3(-0.25, 0, 2.0));
-    for (int i = 0; i <= 50; ++i) {
-      for (int j = 0; j <= 50; ++j) {
-        reference.add(Vec3f(-0.25f + 0.01f * static_cast<float>(i), -0.25f + 0.01f * static_cast<float>(j), 2.0f),
-                      Vec3f(0, 0, -1), false);
-        flags.push_back(1);
-      }
-    }
-    for (int i = -40; i <= 40; ++i) {
-      for (int j = -40; j <= 40; ++j) {
-        reference.add(Vec3f(0.03f * static_cast<float>(i), 0.03f * static_cast<float>(j), 2.99f), Vec3f(0, 0, -1),
-                      false);
-        flags.push_back(0);
-      }
-    }
+    artseg::test::add_panel_and_wall(reference, flags, 40, 0.03f);
     reference.finish(0.01f);
     scene.render(state, frame_mm, part);
     const int w = scene.camera.width, h = scene.camera.height;
