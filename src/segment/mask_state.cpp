@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cloud/depth_noise.hpp"
+#include "segment/visibility.hpp"
 
 namespace artseg::segment {
 namespace {
@@ -24,7 +25,7 @@ double mask_state(const geometry::PinholeCamera& camera, const cloud::DepthView&
   for (size_t k = 0; k < count; ++k) part_points += part_flags[k] != 0 ? 1u : 0u;
   if (part_points == 0) return state;
   const size_t stride = (part_points + settings.max_points - 1) / settings.max_points;
-  const auto width = static_cast<size_t>(depth.width);
+  const FrameImage image{depth, {}};  // where a point falls (no person bits: the labels carry them)
 
   // The score of state m over every stride-th part point.
   size_t scored = 0;
@@ -39,15 +40,11 @@ double mask_state(const geometry::PinholeCamera& camera, const cloud::DepthView&
       if (seen++ % stride != 0) continue;
       ++n;
       const Eigen::Vector3f p = rotation * reference.positions_m[k] + translation;
-      if (!(p.z() > 0.0f)) continue;
-      const Eigen::Vector2d px = camera.project(p.cast<double>());
-      const double u = std::floor(px.x() + 0.5), v = std::floor(px.y() + 0.5);
-      if (!(u >= 0.0 && v >= 0.0 && u < depth.width && v < depth.height)) continue;
-      const auto iu = static_cast<int>(u), iv = static_cast<int>(v);
-      const size_t pixel = static_cast<size_t>(iv) * width + static_cast<size_t>(iu);
-      const cloud::PixelLabel label = labels[pixel];
+      ImagePixel pixel;
+      if (!pixel_of(camera, image, p, pixel)) continue;
+      const cloud::PixelLabel label = labels[pixel.index];
       if (label == cloud::PixelLabel::kInvalid || label == cloud::PixelLabel::kPerson) continue;
-      const double z_seen_m = cloud::depth_or_zero_m(depth.at(iu, iv), depth.unit_m, range);
+      const double z_seen_m = cloud::depth_or_zero_m(depth.at(pixel.u, pixel.v), depth.unit_m, range);
       if (z_seen_m <= 0.0) continue;
       const double z_m = static_cast<double>(p.z());
       const double threshold_m =
