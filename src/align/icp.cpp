@@ -14,7 +14,7 @@ double gate_at(const IcpSchedule& schedule, int iteration) {
 
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
                  double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
-                 bool* truncated, const MatchHints& hints) {
+                 bool* truncated) {
   size_t count = 0;
   const int frame_count = static_cast<int>(frames.size());
   for (int a = 1; a < frame_count; ++a) {
@@ -28,20 +28,16 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
       const geometry::RigidMotion motion = estimate.motion_b_from_a(a, b);
       const Eigen::Matrix3f rotation = motion.rotation.cast<float>();
       const Eigen::Vector3f translation = motion.translation.cast<float>();
-      // Hints for the k-d search (the same nearest neighbour, found sooner):
-      // the query's neighbour in the last iteration, else the last pair's
-      // target (queries in a row lie near each other).
-      int32_t* previous = hints.of(static_cast<size_t>(a), static_cast<size_t>(b), from.queries.size());
+      // A hint for the k-d search (the same nearest neighbour, found sooner):
+      // the last pair's target (queries in a row lie near each other).
       int32_t hint = -1;
       for (size_t slot = 0; slot < from.queries.size(); ++slot) {
         const uint32_t index = from.queries[slot];
         const Eigen::Vector3f& p = from.cloud->positions_m[index];
         const Eigen::Vector3f moved = rotation * p + translation;
-        const int32_t seed = (previous != nullptr && previous[slot] >= 0) ? previous[slot] : hint;
-        const cloud::Neighbor nn = to.cloud->tree.nearest(moved, static_cast<float>(gate_m), seed);
+        const cloud::Neighbor nn = to.cloud->tree.nearest(moved, static_cast<float>(gate_m), hint);
         if (!nn.found()) continue;
         hint = nn.index;
-        if (previous != nullptr) previous[slot] = nn.index;
         if (count == out.size()) {
           if (truncated != nullptr) *truncated = true;
           return count;
@@ -71,9 +67,7 @@ IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
 }
 
 void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, const IcpSchedule& schedule,
-                        Span<Correspondence> pair_buffer, int first, int end, IcpReport& report,
-                        const MatchHints& hints) {
-  if (first == 0) hints.clear();
+                        Span<Correspondence> pair_buffer, int first, int end, IcpReport& report) {
   const solve::RobustLoss losses[2] = {solve::RobustLoss::cauchy(schedule.loss_scale_m),
                                        solve::RobustLoss::cauchy(schedule.loss_scale_m)};
   solve::LmOptions options;
@@ -87,7 +81,7 @@ void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, 
     bool truncated = false;
     const size_t count = associate(frames, estimate, all_pairs, gate_at(schedule, iteration),
                                    static_cast<float>(schedule.hand_weight_c_m),
-                                   schedule.point_to_plane, pair_buffer, &truncated, hints);
+                                   schedule.point_to_plane, pair_buffer, &truncated);
     report.pairs_truncated = report.pairs_truncated || truncated;
     report.pair_count = count;
     ++report.outer_iterations;

@@ -45,29 +45,6 @@ struct IcpReport {
   bool ran_out_of_pairs = false;  // an outer iteration found no pairs: the schedule ended there
 };
 
-// Scratch that makes the association faster without changing it: per query
-// and target frame, the nearest neighbour last found, which the next outer
-// iteration passes to the k-d search as its hint (KdTree::nearest). Any
-// content, stale or from another joint, gives the same pairs.
-struct MatchHints {
-  Span<int32_t> slots;  // frames * frames * queries_per_frame entries, or empty
-  size_t frames = 0;
-  size_t queries_per_frame = 0;
-
-  static size_t size_for(size_t frame_count, size_t queries) { return frame_count * frame_count * queries; }
-  // The hints of frame a's queries in frame b, or null (no room for them).
-  int32_t* of(size_t a, size_t b, size_t query_count) const {
-    if (a >= frames || b >= frames || query_count > queries_per_frame ||
-        slots.size() < size_for(frames, queries_per_frame)) {
-      return nullptr;
-    }
-    return slots.data() + (a * frames + b) * queries_per_frame;
-  }
-  void clear() const {
-    for (int32_t& h : slots) h = -1;
-  }
-};
-
 // Eq. 6: the weight of a point at distance d from the detected hand.
 inline float hand_distance_weight(const Eigen::Vector3f& p, bool hand_detected,
                                   const Eigen::Vector3f& hand_m, float c_m) {
@@ -83,10 +60,9 @@ double gate_at(const IcpSchedule& schedule, int iteration);
 // frames (the reference and adjacent frames, or all frames) within gate_m.
 // Returns the number written to out; *truncated is set when out filled up.
 // With point_to_plane, pairs whose target has a normal use it.
-// hints (optional) only speed the searches up.
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
                  double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
-                 bool* truncated, const MatchHints& hints = MatchHints{});
+                 bool* truncated);
 
 // Runs the schedule from the estimate in place. pair_buffer bounds the pairs.
 IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
@@ -94,10 +70,8 @@ IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
 
 // Runs outer iterations [first, end) of the schedule, continuing `report`
 // (nothing once it ran out of pairs). Running [0, k) then [k, n) gives what
-// align_frames gives for n iterations. hints (optional, cleared when first
-// is 0) only make it faster.
+// align_frames gives for n iterations.
 void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, const IcpSchedule& schedule,
-                        Span<Correspondence> pair_buffer, int first, int end, IcpReport& report,
-                        const MatchHints& hints = MatchHints{});
+                        Span<Correspondence> pair_buffer, int first, int end, IcpReport& report);
 
 }  // namespace artseg::align

@@ -137,8 +137,6 @@ void Estimator::layout(Arena& arena) {
   const size_t refine_pairs =
       frames * (2 * static_cast<size_t>(settings_.config.refine_max_points) + track::kHandKeypoints);
   pairs_ = arena.allocate<align::Correspondence>(std::max(alignment_pairs, refine_pairs));
-  // No align::MatchHints: 262 KB for 0.7 % of the estimate's instructions,
-  // and the default config must stay within 24 MB.
   part_flags_ = arena.allocate<uint8_t>(background_capacity);
   refine_flags_ = arena.allocate<uint8_t>(background_capacity);
   cluster_of_ = arena.allocate<int32_t>(background_capacity);

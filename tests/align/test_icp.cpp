@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <vector>
 
 #include "align/alignment_problem.hpp"
@@ -238,81 +237,6 @@ TEST_CASE("the schedule run in two parts gives what it gives in one, bit for bit
   continue_alignment(views, lost, IcpSchedule{}, pairs, 3, 10, none);
   CHECK(none.outer_iterations == 0);
   CHECK(lost.joint.point == start.joint.point);
-}
-
-namespace {
-
-bool same_pairs(const std::vector<Correspondence>& a, const std::vector<Correspondence>& b, size_t count) {
-  for (size_t k = 0; k < count; ++k) {
-    const Correspondence& x = a[k];
-    const Correspondence& y = b[k];
-    if (x.p_a_m != y.p_a_m || x.q_b_m != y.q_b_m || x.normal_b != y.normal_b || x.weight != y.weight ||
-        x.frame_a != y.frame_a || x.frame_b != y.frame_b || x.loss_group != y.loss_group) {
-      return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
-
-TEST_CASE("search hints leave the association and the schedule unchanged, bit for bit") {
-  const Scene scene = door_scene();
-  const Joint truth = Joint::revolute(Vec3(0.0, -1.0, 0.0), Vec3(-0.3, 0.0, 2.0));
-  const std::vector<double> states = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5};
-  Frames frames = make_frames(scene, truth, states);
-  const Span<const AlignFrame> views(frames.views.data(), frames.views.size());
-  const Vec3 tilted = Eigen::AngleAxisd(5.0 * M_PI / 180.0, Vec3::UnitZ()) * truth.direction;
-  const JointEstimate start = start_from(Joint::revolute(tilted, truth.point + Vec3(0.04, 0, 0.03)), states);
-  size_t max_queries = 0;
-  for (const auto& q : frames.queries) max_queries = std::max(max_queries, q.size());
-  std::vector<int32_t> storage(MatchHints::size_for(states.size(), max_queries));
-  const MatchHints hints{Span<int32_t>(storage.data(), storage.size()), states.size(), max_queries};
-  std::vector<Correspondence> plain_buffer(200000), hinted_buffer(200000);
-  const Span<Correspondence> plain_pairs(plain_buffer.data(), plain_buffer.size());
-  const Span<Correspondence> hinted_pairs(hinted_buffer.data(), hinted_buffer.size());
-
-  // One association, hints: cleared, then last iteration's (from a different
-  // estimate), then garbage (in and out of range).
-  std::mt19937_64 rng(5);
-  hints.clear();
-  for (int round = 0; round < 3; ++round) {
-    if (round == 2) {
-      for (int32_t& h : storage) h = static_cast<int32_t>(rng() % 4000) - 100;
-    }
-    const JointEstimate at = round == 1 ? start_from(truth, states) : start;
-    for (bool all_pairs : {false, true}) {
-      for (double gate_m : {0.5, 0.05}) {
-        bool truncated_plain = false, truncated_hinted = false;
-        const size_t plain = associate(views, at, all_pairs, gate_m, 0.2f, true, plain_pairs, &truncated_plain);
-        const size_t hinted =
-            associate(views, at, all_pairs, gate_m, 0.2f, true, hinted_pairs, &truncated_hinted, hints);
-        INFO("round " << round << " all_pairs " << all_pairs << " gate " << gate_m);
-        REQUIRE(plain > 0);
-        REQUIRE(hinted == plain);
-        CHECK(truncated_hinted == truncated_plain);
-        CHECK(same_pairs(plain_buffer, hinted_buffer, plain));
-      }
-    }
-  }
-
-  // The whole schedule, with and without hints (and with hints left over from
-  // another run, as the estimator's second joint sees them).
-  JointEstimate without = start;
-  const IcpReport a = align_frames(views, without, IcpSchedule{}, plain_pairs);
-  for (int run = 0; run < 2; ++run) {
-    JointEstimate with = start;
-    IcpReport b;
-    continue_alignment(views, with, IcpSchedule{}, hinted_pairs, 0, 7, b, hints);
-    continue_alignment(views, with, IcpSchedule{}, hinted_pairs, 7, IcpSchedule{}.outer_iterations, b, hints);
-    CHECK(b.outer_iterations == a.outer_iterations);
-    CHECK(b.lm_iterations == a.lm_iterations);
-    CHECK(b.pair_count == a.pair_count);
-    CHECK(b.final_cost == a.final_cost);
-    CHECK(with.joint.direction == without.joint.direction);
-    CHECK(with.joint.point == without.joint.point);
-    for (size_t k = 0; k < states.size(); ++k) CHECK(with.states_m_or_rad[k] == without.states_m_or_rad[k]);
-  }
 }
 
 TEST_CASE("the schedule's last LM run leaves the normal equations at the solution") {
