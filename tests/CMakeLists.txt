@@ -14,6 +14,16 @@ function(artseg_add_test name)
   add_test(NAME ${name} COMMAND ${name} --order decl --warn NoAssertions)
 endfunction()
 
+# artseg_use_counting_allocator(TARGET): the test executable's global operator
+# new and delete become the counting ones of support/counting_allocator.hpp.
+function(artseg_use_counting_allocator target)
+  target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/counting_allocator.cpp)
+  # The replacement operators free what malloc returned, which GCC cannot see through.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-mismatched-new-delete)
+  endif()
+endfunction()
+
 add_subdirectory(geometry)
 add_subdirectory(solve)
 add_subdirectory(api)

@@ -1,36 +1,33 @@
-// The core trajectory fit allocates nothing: a counting global operator new
-// (replaced for this executable only) sees no call during fit_track.
+// The core trajectory fit allocates nothing: the counting global operator new
+// (support/counting_allocator.hpp, this executable only) sees no call during fit_track.
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <random>
 #include <vector>
 
 #include "fit/track_fit.hpp"
 #include "fit_test_tracks.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/counting_allocator.hpp"
 
 using namespace artseg;
+
+TEST_CASE("the counting allocator counts blocks, live bytes and their peak") {
+  test::start_heap_counting();
+  std::vector<double> first(1000);
+  std::vector<double> second(10);
+  const test::HeapCounts both = test::heap_counts();
+  std::vector<double>().swap(first);
+  const test::HeapCounts one_left = test::heap_counts();
+  std::vector<double>().swap(second);
+  test::stop_heap_counting();
+  const long long first_bytes = static_cast<long long>(1000 * sizeof(double));
+  const long long second_bytes = static_cast<long long>(10 * sizeof(double));
+  CHECK(both.allocations == 2);
+  CHECK(both.live_bytes == first_bytes + second_bytes);
+  CHECK(one_left.live_bytes == second_bytes);
+  CHECK(test::heap_counts().live_bytes == 0);
+  CHECK(test::heap_counts().peak_bytes == first_bytes + second_bytes);
+}
 
 TEST_CASE("fit_track allocates no heap memory") {
   std::mt19937_64 rng(4);
@@ -44,11 +41,11 @@ TEST_CASE("fit_track allocates no heap memory") {
   artseg_config_default(&config);
   const fit::TrackFitScratch scratch = fit::make_track_fit_scratch(buffer.data(), points.size());
   fit::TrackFit result;
-  const long before = g_allocations.load();
+  test::start_heap_counting();
   const artseg_status status =
       fit::fit_track(points.data(), points.size(), config, scratch, states.data(), &result);
-  const long after = g_allocations.load();
+  test::stop_heap_counting();
   CHECK(status == ARTSEG_OK);
   CHECK(result.joint.type == geometry::JointType::kRevolute);
-  CHECK(after - before == 0);
+  CHECK(test::heap_counts().allocations == 0);
 }

@@ -1,37 +1,16 @@
-// The memory contract, proven with a counting allocator: an estimator created
-// in a caller buffer allocates nothing, however many frames are pushed, and
+// The memory contract, proven with the counting allocator
+// (support/counting_allocator.hpp): an estimator created in a caller buffer
+// allocates nothing, however many frames are pushed, and
 // artseg_memory_required stays within its budget for a Kinect v2.
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "artseg/artseg.h"
+#include "support/counting_allocator.hpp"
 #include "support/mini_scene.hpp"
 #include "support/test_scale.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load()) ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  if (g_counting.load()) ++g_allocations;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 TEST_CASE("memory_required for the default Kinect v2 config is at most 24 MB") {
   artseg_camera_t kinect{};
@@ -66,8 +45,7 @@ TEST_CASE("a caller-buffer estimator allocates nothing over a long stream with e
   }
   std::vector<uint8_t> mask(camera.width * camera.height);
 
-  g_allocations = 0;
-  g_counting = true;
+  artseg::test::start_heap_counting();
   artseg_estimator* e = nullptr;
   REQUIRE(artseg_create(nullptr, &camera, buffer.data(), bytes, &e) == ARTSEG_OK);
   REQUIRE(artseg_set_background(e, background.data(), camera.width) == ARTSEG_OK);
@@ -88,9 +66,9 @@ TEST_CASE("a caller-buffer estimator allocates nothing over a long stream with e
       REQUIRE(artseg_frame_mask(e, static_cast<size_t>(f), mask.data(), camera.width) == ARTSEG_OK);
     }
   }
-  g_counting = false;
+  artseg::test::stop_heap_counting();
   artseg_destroy(e);
-  CHECK(g_allocations.load() == 0);
+  CHECK(artseg::test::heap_counts().allocations == 0);
   CHECK(estimates_ok == estimates);
   CHECK(artseg_frame_count(nullptr) == 0);
 }

@@ -16,10 +16,7 @@ set_tests_properties(test_soak PROPERTIES LABELS soak)
 if(CMAKE_CROSSCOMPILING_EMULATOR)
   target_compile_definitions(test_soak PRIVATE ARTSEG_EMULATED_BUILD=1)
 endif()
-# The replacement operators free what malloc returned, which GCC cannot see through.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(test_soak PRIVATE -Wno-mismatched-new-delete)
-endif()
+artseg_use_counting_allocator(test_soak)
 
 if(ARTSEG_BUILD_PORT)
   # The same matrix through `artseg estimate`: files cut short, corrupted,

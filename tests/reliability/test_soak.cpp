@@ -1,6 +1,6 @@
 // Soak (issue #6): a long stream (10,000 frames by default) with an estimate
 // every 500 frames, the way a robot would feed the library for minutes. A
-// counting allocator (as in tests/pipeline/test_memory.cpp, hence its own
+// counting allocator (support/counting_allocator.hpp, hence its own
 // executable) tracks the heap the library holds: it must never exceed
 // artseg_memory_required, and nothing may be allocated after artseg_create.
 // Every result must stay valid: finite, a unit axis, the documented statuses.
@@ -19,55 +19,19 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
-#include <new>
 #include <string>
 #include <vector>
 
 #include "artseg/artseg.h"
+#include "support/counting_allocator.hpp"
 #include "support/mini_scene.hpp"
 
 namespace {
-
-// Live heap bytes while counting, their peak, and the allocations made.
-std::atomic<long long> g_live_bytes{0};
-std::atomic<long long> g_peak_bytes{0};
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-
-// Each block carries its size in front, so delete knows what it frees.
-constexpr std::size_t kHeader = alignof(std::max_align_t);
-
-void* counted_alloc(std::size_t size) noexcept {
-  auto* raw = static_cast<unsigned char*>(std::malloc(kHeader + (size == 0 ? 1 : size)));
-  if (raw == nullptr) return nullptr;
-  *reinterpret_cast<std::size_t*>(static_cast<void*>(raw)) = size;
-  // The counting flag is read per block: blocks allocated before counting started count nothing later.
-  const bool counting = g_counting.load();
-  *reinterpret_cast<std::size_t*>(static_cast<void*>(raw + sizeof(std::size_t))) = counting ? 1 : 0;
-  if (counting) {
-    ++g_allocations;
-    const long long live = g_live_bytes += static_cast<long long>(size);
-    long long peak = g_peak_bytes.load();
-    while (live > peak && !g_peak_bytes.compare_exchange_weak(peak, live)) {
-    }
-  }
-  return raw + kHeader;
-}
-
-void counted_free(void* p) noexcept {
-  if (p == nullptr) return;
-  unsigned char* raw = static_cast<unsigned char*>(p) - kHeader;
-  const std::size_t size = *reinterpret_cast<std::size_t*>(static_cast<void*>(raw));
-  const bool counted = *reinterpret_cast<std::size_t*>(static_cast<void*>(raw + sizeof(std::size_t))) != 0;
-  if (counted) g_live_bytes -= static_cast<long long>(size);
-  std::free(raw);
-}
 
 constexpr int kFullFrames = 10000;
 constexpr int kReducedFrames = 2000;
@@ -90,18 +54,6 @@ uint32_t frame_records_for(int frames, uint32_t full_stream_records) {
 }
 
 }  // namespace
-
-void* operator new(std::size_t size) {
-  if (void* p = counted_alloc(size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_alloc(size); }
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return counted_alloc(size); }
-void operator delete(void* p) noexcept { counted_free(p); }
-void operator delete[](void* p) noexcept { counted_free(p); }
-void operator delete(void* p, std::size_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { counted_free(p); }
 
 TEST_CASE("soak: a long stream with estimates in between stays within memory_required and valid") {
   artseg::test::MiniScene scene = artseg::test::cabinet_door();
@@ -133,14 +85,11 @@ TEST_CASE("soak: a long stream with estimates in between stays within memory_req
   for (size_t k = 0; k < jumped.size(); k += 3) jumped[k] += 40.0f;  // 40 px sideways: ~0.9 m at 2 m
   std::vector<uint8_t> mask(w * camera.height);
 
-  g_live_bytes = 0;
-  g_peak_bytes = 0;
-  g_allocations = 0;
-  g_counting = true;
+  artseg::test::start_heap_counting();
   const auto start = std::chrono::steady_clock::now();
   artseg_estimator* e = nullptr;
   REQUIRE(artseg_create(&config, &camera, nullptr, 0, &e) == ARTSEG_OK);
-  const long allocations_at_create = g_allocations.load();
+  const long allocations_at_create = artseg::test::heap_counts().allocations;
   REQUIRE(artseg_set_background(e, background.data(), w) == ARTSEG_OK);
 
   int estimates = 0, estimates_ok = 0, revolute = 0;
@@ -194,10 +143,10 @@ TEST_CASE("soak: a long stream with estimates in between stays within memory_req
     }
     if (masked != ARTSEG_OK) ++bad_masks;
   }
-  const long allocations_after_create = g_allocations.load() - allocations_at_create;
-  const long long peak = g_peak_bytes.load();
+  const long allocations_after_create = artseg::test::heap_counts().allocations - allocations_at_create;
+  const long long peak = artseg::test::heap_counts().peak_bytes;
   artseg_destroy(e);
-  g_counting = false;
+  artseg::test::stop_heap_counting();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   WARN("soak: " << frames << " frames (max_frame_records " << config.max_frame_records << "), " << estimates << " estimates (" << estimates_ok << " ok, " << revolute
@@ -205,9 +154,10 @@ TEST_CASE("soak: a long stream with estimates in between stays within memory_req
                 << memory_required << " B; allocations after create " << allocations_after_create
                 << "; newest-frame states thinned out " << states_thinned);
   CHECK(pushes_failed == 0);
+  CHECK(allocations_at_create >= 1);  // the counter saw the estimator's own allocation
   CHECK(allocations_after_create == 0);
   CHECK(peak <= static_cast<long long>(memory_required));
-  CHECK(g_live_bytes.load() == 0);  // destroy freed it all
+  CHECK(artseg::test::heap_counts().live_bytes == 0);  // destroy freed it all
   CHECK(bad_statuses == 0);
   CHECK(bad_results == 0);
   CHECK(bad_states == 0);
