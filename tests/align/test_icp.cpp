@@ -110,6 +110,22 @@ double angle_deg(const Vec3& a, const Vec3& b) {
   return std::acos(std::clamp(std::abs(a.normalized().dot(b.normalized())), 0.0, 1.0)) * 180.0 / M_PI;
 }
 
+// The door opened to six states, and a start 5 degrees and a few centimetres
+// off the true hinge, with a pair buffer: what the schedule tests share.
+struct DoorRun {
+  Scene scene = door_scene();
+  Joint truth = Joint::revolute(Vec3(0.0, -1.0, 0.0), Vec3(-0.3, 0.0, 2.0));
+  std::vector<double> states = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5};
+  Frames frames = make_frames(scene, truth, states);
+  Span<const AlignFrame> views{frames.views.data(), frames.views.size()};
+  JointEstimate start = start_from(
+      Joint::revolute(Eigen::AngleAxisd(5.0 * M_PI / 180.0, Vec3::UnitZ()) * truth.direction,
+                      truth.point + Vec3(0.04, 0, 0.03)),
+      states);
+  std::vector<Correspondence> buffer = std::vector<Correspondence>(200000);
+  Span<Correspondence> pairs{buffer.data(), buffer.size()};
+};
+
 }  // namespace
 
 TEST_CASE("gate shrinks linearly from 0.5 m to 0.05 m over 10 iterations") {
@@ -183,16 +199,12 @@ TEST_CASE("ICP recovers a prismatic joint from a perturbed start, also along the
 }
 
 TEST_CASE("ICP recovers a revolute joint (door) from a perturbed start") {
-  const Scene scene = door_scene();
-  const Joint truth = Joint::revolute(Vec3(0.0, -1.0, 0.0), Vec3(-0.3, 0.0, 2.0));
-  const std::vector<double> states = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5};
-  Frames frames = make_frames(scene, truth, states);
-  const Vec3 tilted = Eigen::AngleAxisd(5.0 * M_PI / 180.0, Vec3::UnitZ()) * truth.direction;
-  JointEstimate estimate = start_from(Joint::revolute(tilted, truth.point + Vec3(0.04, 0, 0.03)), states);
+  DoorRun door;
+  const Joint& truth = door.truth;
+  const std::vector<double>& states = door.states;
+  JointEstimate estimate = door.start;
   for (size_t k = 1; k < states.size(); ++k) estimate.states_m_or_rad[k] *= 0.85;
-  std::vector<Correspondence> buffer(200000);
-  align_frames(Span<const AlignFrame>(frames.views.data(), frames.views.size()), estimate, IcpSchedule{},
-               Span<Correspondence>(buffer.data(), buffer.size()));
+  align_frames(door.views, estimate, IcpSchedule{}, door.pairs);
   CHECK(angle_deg(estimate.joint.direction, truth.direction) < 0.5);
   const Vec3 offset = estimate.joint.point - truth.point;
   const Vec3 n = truth.direction;
@@ -204,15 +216,11 @@ TEST_CASE("ICP recovers a revolute joint (door) from a perturbed start") {
 }
 
 TEST_CASE("the schedule run in two parts gives what it gives in one, bit for bit") {
-  const Scene scene = door_scene();
-  const Joint truth = Joint::revolute(Vec3(0.0, -1.0, 0.0), Vec3(-0.3, 0.0, 2.0));
-  const std::vector<double> states = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5};
-  Frames frames = make_frames(scene, truth, states);
-  const Span<const AlignFrame> views(frames.views.data(), frames.views.size());
-  const Vec3 tilted = Eigen::AngleAxisd(5.0 * M_PI / 180.0, Vec3::UnitZ()) * truth.direction;
-  const JointEstimate start = start_from(Joint::revolute(tilted, truth.point + Vec3(0.04, 0, 0.03)), states);
-  std::vector<Correspondence> buffer(200000);
-  const Span<Correspondence> pairs(buffer.data(), buffer.size());
+  DoorRun door;
+  const std::vector<double>& states = door.states;
+  const Span<const AlignFrame> views = door.views;
+  const JointEstimate& start = door.start;
+  const Span<Correspondence> pairs = door.pairs;
   JointEstimate whole = start;
   const IcpReport one = align_frames(views, whole, IcpSchedule{}, pairs);
   for (int split : {0, 3, 7, 10}) {
@@ -242,21 +250,15 @@ TEST_CASE("the schedule run in two parts gives what it gives in one, bit for bit
 TEST_CASE("the schedule's last LM run leaves the normal equations at the solution") {
   // Oracle: the alignment problem of the last iteration's pairs (still in the
   // buffer), linearized afresh at the final estimate.
-  const Scene scene = door_scene();
-  const Joint truth = Joint::revolute(Vec3(0.0, -1.0, 0.0), Vec3(-0.3, 0.0, 2.0));
-  const std::vector<double> states = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5};
-  Frames frames = make_frames(scene, truth, states);
-  const Span<const AlignFrame> views(frames.views.data(), frames.views.size());
-  const Vec3 tilted = Eigen::AngleAxisd(5.0 * M_PI / 180.0, Vec3::UnitZ()) * truth.direction;
-  JointEstimate estimate = start_from(Joint::revolute(tilted, truth.point + Vec3(0.04, 0, 0.03)), states);
-  std::vector<Correspondence> buffer(200000);
+  DoorRun door;
+  JointEstimate estimate = door.start;
   const IcpSchedule schedule;
-  const IcpReport report = align_frames(views, estimate, schedule, Span<Correspondence>(buffer.data(), buffer.size()));
+  const IcpReport report = align_frames(door.views, estimate, schedule, door.pairs);
   REQUIRE(report.pair_count > 0);
   CHECK(report.last.final_linearized);
   const artseg::solve::RobustLoss losses[2] = {artseg::solve::RobustLoss::cauchy(schedule.loss_scale_m),
                                                artseg::solve::RobustLoss::cauchy(schedule.loss_scale_m)};
-  const AlignmentProblem problem(Span<const Correspondence>(buffer.data(), report.pair_count), losses,
+  const AlignmentProblem problem(Span<const Correspondence>(door.buffer.data(), report.pair_count), losses,
                                  estimate.frame_count, estimate.joint.type);
   artseg::solve::Linearization lin(problem.dim(), true);
   problem.evaluate(estimate, lin);
@@ -267,15 +269,11 @@ TEST_CASE("the schedule's last LM run leaves the normal equations at the solutio
 }
 
 TEST_CASE("a looser LM cost tolerance ends the runs sooner and still recovers the joint") {
-  const Scene scene = door_scene();
-  const Joint truth = Joint::revolute(Vec3(0.0, -1.0, 0.0), Vec3(-0.3, 0.0, 2.0));
-  const std::vector<double> states = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5};
-  Frames frames = make_frames(scene, truth, states);
-  const Span<const AlignFrame> views(frames.views.data(), frames.views.size());
-  const Vec3 tilted = Eigen::AngleAxisd(5.0 * M_PI / 180.0, Vec3::UnitZ()) * truth.direction;
-  const JointEstimate start = start_from(Joint::revolute(tilted, truth.point + Vec3(0.04, 0, 0.03)), states);
-  std::vector<Correspondence> buffer(200000);
-  const Span<Correspondence> pairs(buffer.data(), buffer.size());
+  DoorRun door;
+  const std::vector<double>& states = door.states;
+  const Span<const AlignFrame> views = door.views;
+  const JointEstimate& start = door.start;
+  const Span<Correspondence> pairs = door.pairs;
   IcpSchedule tight;
   CHECK(tight.lm_cost_tolerance == 1e-9);  // the default: the runs take their lm_iterations
   JointEstimate a = start;
@@ -286,6 +284,6 @@ TEST_CASE("a looser LM cost tolerance ends the runs sooner and still recovers th
   const IcpReport early = align_frames(views, b, loose, pairs);
   CHECK(early.outer_iterations == full.outer_iterations);
   CHECK(early.lm_iterations < full.lm_iterations);
-  CHECK(angle_deg(b.joint.direction, truth.direction) < 0.5);
+  CHECK(angle_deg(b.joint.direction, door.truth.direction) < 0.5);
   for (size_t k = 1; k < states.size(); ++k) CHECK(b.states_m_or_rad[k] == Approx(states[k]).margin(0.01));
 }
