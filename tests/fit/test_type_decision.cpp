@@ -19,11 +19,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <vector>
 
 #include "artseg/artseg.h"
 #include "fit/circle_fit.hpp"
 #include "fit/swept_angle.hpp"
+#include "support/test_scale.hpp"
 #include "support/track_sim.hpp"
 
 using namespace artseg;
@@ -252,9 +254,9 @@ struct Accuracy {
   }
 };
 
-using ProfileFn = SimSpec (*)(SimKind);
+using ProfileFn = std::function<SimSpec(SimKind)>;
 
-Accuracy measure(uint64_t first_seed, int doors, ProfileFn profile = &SimSpec::of) {
+Accuracy measure(uint64_t first_seed, int doors, const ProfileFn& profile = &SimSpec::of) {
   Accuracy acc;
   const int per_kind[3] = {doors, doors / 2, doors / 2};
   const SimKind kinds[3] = {SimKind::kDoorArc, SimKind::kDrawerPull, SimKind::kNearlyStraight};
@@ -321,6 +323,40 @@ TEST_CASE("type accuracy over held-out tracked-handle tracks, ours vs the bare 3
   CHECK(acc.balanced(acc.ours) > acc.balanced(acc.bare) + 0.05);
   CHECK(acc.balanced(acc.ours) >= 0.95);
   CHECK(r.mean_confidence_right > r.mean_confidence_wrong);
+}
+
+// Where the two profiles part: the first profile's noise (5-10 mm white)
+// with the grip's slow wobble held at one amplitude per row, on held-out
+// seeds of their own. Measured (session 7), ours / bare rule, balanced:
+//   wobble  0 mm  89.5 / 83.8 %  (doors 79.7 / 88.0)
+//   wobble  5 mm  90.7 / 79.7 %  (doors 81.3 / 87.0)
+//   wobble 10 mm  87.7 / 76.8 %  (doors 77.3 / 83.0)
+//   wobble 15 mm  86.7 / 75.2 %  (doors 80.3 / 88.0)
+//   wobble 20 mm  84.2 / 72.5 %  (doors 79.3 / 87.7)
+//   wobble 30 mm  78.7 / 67.7 %  (doors 77.0 / 87.7)
+// So the white noise, not only the wobble, holds the doors back: with no
+// wobble at all a fifth of the doors (15-90 degrees, radius 0.25-1 m, 10-40
+// samples) bow less than 5-10 mm noise can show, and are typed prismatic.
+// The bare rule reaches the issue's 91 % on no row (its free circles sweep
+// past 30 degrees on a quarter of the pulls), so these rows do not calibrate
+// against the issue's real tracks.
+TEST_CASE("type accuracy against the grip's wobble (5-10 mm noise), ours vs the bare 30-degree rule") {
+  const double wobbles_m[] = {0.0, 0.005, 0.010, 0.015, 0.020, 0.030};
+  for (size_t level = 0; level < sizeof(wobbles_m) / sizeof(wobbles_m[0]); ++level) {
+    const double wobble_m = wobbles_m[level];
+    const ProfileFn profile = [wobble_m](SimKind kind) {
+      SimSpec spec = SimSpec::of(kind);
+      spec.wobble_m = {wobble_m, wobble_m};
+      return spec;
+    };
+    // A third of the tracks under the sanitizers (support/test_scale.hpp).
+    const Accuracy acc = measure(kHeldOutSeed + 300000 + 40000 * level, test::kReducedWork ? 100 : 300, profile);
+    char label[80];
+    std::snprintf(label, sizeof label, "wobble %.0f mm, noise 5-10 mm:", 1000.0 * wobble_m);
+    report(acc, label);
+    INFO(label);
+    CHECK(acc.balanced(acc.ours) > acc.balanced(acc.bare));
+  }
 }
 
 // KNOWN FAILURE: the project's target of 95 % is not reached on the first
