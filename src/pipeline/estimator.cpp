@@ -191,7 +191,7 @@ void Estimator::store_frame(Slot& slot, const uint16_t* depth, size_t stride_px,
 
 void Estimator::unpack_person(const Slot& slot, Span<uint8_t> out) const {
   for (size_t k = 0; k < pixel_count(); ++k) {
-    out[k] = static_cast<uint8_t>((slot.person_bits[k / 8] >> (k % 8)) & 1u);
+    out[k] = static_cast<uint8_t>((static_cast<unsigned>(slot.person_bits[k / 8]) >> (k % 8)) & 1u);
   }
 }
 

@@ -23,7 +23,8 @@ struct FrameImage {
   Span<const uint8_t> person_bits;
 
   bool person_at(size_t pixel_index) const {
-    return !person_bits.empty() && ((person_bits[pixel_index / 8] >> (pixel_index % 8)) & 1u) != 0;
+    if (person_bits.empty()) return false;
+    return ((static_cast<unsigned>(person_bits[pixel_index / 8]) >> (pixel_index % 8)) & 1u) != 0;
   }
 };
 
