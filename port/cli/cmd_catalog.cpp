@@ -54,6 +54,10 @@ CommandRun setup(CLI::App& app) {
   app.add_flag("--baseline-only", options->catalog.baseline_only, "only the hand-trajectory baseline");
   app.add_flag("--no-person-masks", options->no_person_masks, "ignore the recordings' person masks");
   app.add_option("--filter", options->catalog.filter, "only scenes whose file name contains this");
+  app.add_option("--seed", options->catalog.seed,
+                 "the full estimator's seed (RANSAC) instead of the default; a few seeds show the figures' spread");
+  app.add_option("--render-seed-offset", options->catalog.render_seed_offset,
+                 "added to every scene's render seed: another take of each scene (give it its own --cache)");
   app.add_flag("--quiet", options->quiet, "no progress on stderr");
   return [options] { return run_catalog(*options); };
 }

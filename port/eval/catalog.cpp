@@ -92,6 +92,7 @@ CatalogRow run_method(const std::string& method, const CachedRecording& recordin
     } else {
       app::EstimateOptions estimate;
       estimate.use_person_masks = options.use_person_masks;
+      if (options.seed) estimate.config.seed = *options.seed;
       const Clock::time_point start = Clock::now();
       app::EstimateRun run = app::run_estimate(recording.recording_dir, estimate);
       // A failed run has no timing_ms; its row still shows how long it took.
@@ -112,17 +113,21 @@ std::string stamp_path(const std::string& cache_dir, const std::string& scene) {
   return io::join_path(cache_dir, scene + ".stamp");
 }
 
-CachedRecording ensure_rendered(const std::string& scene_path, const std::string& cache_dir) {
+CachedRecording ensure_rendered(const std::string& scene_path, const std::string& cache_dir,
+                                uint64_t seed_offset) {
   render::Scene scene;
   try {
     scene = render::load_scene(scene_path);
   } catch (const render::SceneError& e) {
     throw io::IoError(scene_path, e.what());
   }
+  scene.seed += seed_offset;
   CachedRecording cached;
   cached.scene = stem_of(scene_path);
   cached.recording_dir = io::join_path(cache_dir, cached.scene);
+  // The hash covers the scene file's text; another take is stamped apart.
   cached.hash = render::scene_hash_hex(scene);
+  if (seed_offset != 0) cached.hash += "+seed" + std::to_string(seed_offset);
   const std::string stamp = stamp_path(cache_dir, cached.scene);
   if (!cache_valid(stamp, cached.hash, cached.recording_dir)) {
     const Clock::time_point start = Clock::now();
@@ -198,7 +203,7 @@ CatalogReport run_catalog(const CatalogOptions& options) {
   for (const std::string& scene_path : scenes) {
     CachedRecording recording;
     try {
-      recording = ensure_rendered(scene_path, options.cache_dir);
+      recording = ensure_rendered(scene_path, options.cache_dir, options.render_seed_offset);
     } catch (const io::IoError& e) {
       ++report.errors;
       report.error_messages.push_back(e.what());

@@ -3,6 +3,7 @@
 // estimator. A measuring tool: accuracy is reported, never judged.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -29,9 +30,12 @@ std::string stamp_path(const std::string& cache_dir, const std::string& scene);
 
 // Renders the scene into the cache unless the stamp holds its hash and the
 // recording's manifest reads. The stamp is removed before and written after
-// the recording, so an interrupted render is redone. IoError for an
-// unreadable or invalid scene (naming the file) or a failed write.
-CachedRecording ensure_rendered(const std::string& scene_path, const std::string& cache_dir);
+// the recording, so an interrupted render is redone. seed_offset is added to
+// the scene's seed: another take of the same scene (sensor noise, grip,
+// detector), with its own hash. IoError for an unreadable or invalid scene
+// (naming the file) or a failed write.
+CachedRecording ensure_rendered(const std::string& scene_path, const std::string& cache_dir,
+                                uint64_t seed_offset = 0);
 
 // The *.json files of `dir` whose stem contains `filter`, sorted by name.
 // IoError when the folder cannot be listed.
@@ -43,6 +47,12 @@ struct CatalogOptions {
   bool baseline_only = false;
   bool use_person_masks = true;
   std::string filter;
+  // The full estimator's seed (config.seed) instead of the default: runs
+  // with a few seeds show how much each figure moves for no real reason.
+  std::optional<uint64_t> seed;
+  // Added to every scene's render seed (ensure_rendered): another take of
+  // each scene. Give each offset its own cache_dir, or every run re-renders.
+  uint64_t render_seed_offset = 0;
   std::function<void(const std::string&)> log;  // progress lines; may be empty
 };
 
