@@ -73,6 +73,26 @@ TEST_CASE("the render cache: a second run reuses the render, a changed scene is 
   CHECK(eval::ensure_rendered(scene_path, cache).rendered);
 }
 
+TEST_CASE("another take of a scene (render seed offset) is stamped apart and renders other noise") {
+  test::ScratchDir dir("catalog");
+  const std::string scene_path = dir / "small_drawer.json";
+  write_scene(scene_path, small_drawer_scene(4));
+  const std::string cache = dir / "cache";
+  const std::string other_cache = dir / "other";
+  const eval::CachedRecording take0 = eval::ensure_rendered(scene_path, cache);
+  const eval::CachedRecording take1 = eval::ensure_rendered(scene_path, other_cache, 1000);
+  CHECK(take1.rendered);
+  CHECK(take1.hash == take0.hash + "+seed1000");
+  CHECK_FALSE(eval::ensure_rendered(scene_path, other_cache, 1000).rendered);
+  // The same cache with another offset renders again.
+  CHECK(eval::ensure_rendered(scene_path, other_cache, 2000).rendered);
+  CHECK(eval::ensure_rendered(scene_path, other_cache, 1000).rendered);
+  // Same scene and frames, other sensor noise: the depth images differ.
+  const std::string frame = "/frames/000001_depth.png";
+  CHECK(io::read_file_text(take0.recording_dir + frame) != io::read_file_text(take1.recording_dir + frame));
+  CHECK(take1.frame_count == take0.frame_count);
+}
+
 TEST_CASE("an invalid scene is an error naming the file") {
   test::ScratchDir dir("catalog");
   const std::string scene_path = dir / "broken.json";
