@@ -514,6 +514,10 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     segmented += segment::grow_along_axis(background_cloud_, joint, settings_.clusters, settings_.axis_band,
                                           segment::ClusterScratch{cluster_of_, cluster_queue_},
                                           part_flags_.first(background_cloud_.count));
+    segmented += segment::grow_consistent_with_motion(
+        cloud_span, joint, visibility, settings_.cloud.labels, settings_.clusters, settings_.consistent,
+        segment_min_state(joint), segment::ClusterScratch{cluster_of_, cluster_queue_},
+        part_flags_.first(background_cloud_.count));
     result.timing.segmentation_ms += elapsed_ms(clock_, stage_start);
   }
 

@@ -37,6 +37,7 @@ EstimatorSettings make_settings(const artseg_config_t& c) {
   s.candidates_first = s.candidates;
   s.candidates_first.tau_m = c.segment_tau_first_m;
   s.axis_band.normal_agree_dot = c.segment_normal_dot;
+  s.consistent.grazing_dot = c.segment_grazing_dot;
   s.clusters.tolerance_m = c.cluster_tolerance_m;
   s.clusters.min_points = c.cluster_min_points;
   s.clusters.attach_distance_m = c.cluster_attach_m;

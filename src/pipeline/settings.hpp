@@ -8,6 +8,7 @@
 #include "segment/axis_band_growth.hpp"
 #include "segment/candidates.hpp"
 #include "segment/clustering.hpp"
+#include "segment/consistent_growth.hpp"
 #include "segment/hidden_growth.hpp"
 #include "segment/mask_state.hpp"
 #include "segment/projected_fill.hpp"
@@ -26,6 +27,7 @@ struct EstimatorSettings {
   segment::ClusterSettings clusters;
   segment::GrowSettings grow;  // after the last pass, for the masks
   segment::AxisBandSettings axis_band;  // after it: a hinged part's strip along its axis
+  segment::ConsistentGrowSettings consistent;  // after it: a turning part's surface that lands on itself
   segment::HiddenGrowSettings hidden_growth;  // each frame's mask over the faces the reference never saw
   segment::MaskStateSettings mask_state;  // the state each frame's mask is drawn at
   segment::ProjectedFillSettings projected_fill;  // ... and over its pixels without depth the moved part covers

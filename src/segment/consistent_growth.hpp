@@ -1,0 +1,83 @@
+// Growing a turning part over its surface that the motion maps onto itself
+// (ALGORITHM.md stage 5): a swivel seat turns in place about its vertical
+// axis, so its top stays where it was, its pixels stay static and its points,
+// moved into a frame, land on the unchanged (static-labelled) seat: the
+// candidate test, which does not count landing on the static scene, never
+// takes them, and only the back rest and the handle are segmented.
+//
+// Taken: a reference point connected to the part (within the clustering
+// tolerance) that the estimated motion T(J, m_f) maps onto the measured
+// surface of the used frames: in at least min_landed_frames frames the moved
+// point is within the static threshold of the depth along its ray, on a
+// surface of a consistent normal, and in (almost) no frame does the frame see
+// through where it should be. Only frames that moved the point at least
+// min_shift_m judge (a point near the axis lands on itself whatever it is).
+//
+// Where it stops: the static scene that is not a surface of revolution about
+// the axis (a chair's legs, a door's frame and wall) moves off itself and is
+// seen through; the floor and a rug are invariant but reached only through the
+// legs. A coaxial column (the gas cylinder) is invariant too: a point whose
+// normal points away from the axis within column_max_radius_m of it is not
+// taken, and nothing is taken farther along the axis than max_axial_m beyond
+// the part. Only revolute joints, and only parts that turn about an axis away
+// from them (not a hinged panel: see hinged_min_fraction).
+#pragma once
+
+#include <cstdint>
+
+#include "align/joint_estimate.hpp"
+#include "cloud/frame_cloud.hpp"
+#include "cloud/labels.hpp"
+#include "segment/clustering.hpp"
+#include "segment/visibility.hpp"
+#include "util/span.hpp"
+
+namespace artseg::segment {
+
+struct ConsistentGrowSettings {
+  bool enabled = true;
+  // A frame judges a point only when the motion took the point at least this far.
+  double min_shift_m = 0.03;
+  // The moved point is on the frame's surface when some pixel within search_px
+  // of its own has a depth within the static threshold (labels: max(2 cm,
+  // 3 sigma_z)) of it; seen through when its own pixel is farther than that
+  // and none is.
+  int search_px = 2;
+  // Looser than the candidate test's 0.92: it only tells a different surface
+  // (a leg landing on the floor, 90 degrees off) from the same one, and the
+  // Kinect scenes' voxel normals scatter by 30-45 degrees on the seat (0.92
+  // took nothing of swivel_chair_kinect's seat).
+  double normal_agree_dot = 0.5;  // 60 degrees
+  double grazing_dot = -0.25;      // as the candidate test: a frame seeing the moved point edge-on does not judge
+  int min_landed_frames = 2;
+  // At most this fraction of the judging frames may see through it (depth
+  // jitter at the part's outline).
+  double max_missed_fraction = 0.2;
+  // The coaxial column: a point within this distance of the axis whose normal
+  // is within ~60 degrees of the direction away from it (|n . r| >= column_dot).
+  double column_max_radius_m = 0.06;
+  double column_dot = 0.5;
+  double max_axial_m = 0.15;  // along the axis, at most this beyond the part's extent
+  // A hinged part (a door, a lid, an oven door: at least this fraction of its
+  // points within hinge_radius_m of the axis) is not grown: the band along its
+  // axis is grow_along_axis's, and the planes across its axis (the floor under
+  // a door, a cabinet's top) are invariant under its motion. A turning part
+  // sits around its axis, away from it (the catalog: the chairs' segmented back
+  // rest and handle 18 cm or more; doors, lids, fridge and ovens 5-10% of their
+  // points within 5 cm).
+  double hinge_radius_m = 0.05;
+  double hinged_min_fraction = 0.01;
+};
+
+// Adds to `flags` (1 = part) the reference points (frames[0]) connected to
+// the part whose motion is consistent with it; returns how many were added.
+// frames/estimate/visibility as for find_candidates (visibility.camera must be
+// set: without images nothing is added). Frames whose state is within
+// min_motion of 0 do not judge. scratch.queue holds one entry per reference
+// point; scratch.cluster_of is the per-point decision cache. No allocation.
+size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, const align::JointEstimate& estimate,
+                                   const Visibility& visibility, const cloud::LabelSettings& labels,
+                                   const ClusterSettings& clusters, const ConsistentGrowSettings& settings,
+                                   double min_motion, ClusterScratch scratch, Span<uint8_t> flags);
+
+}  // namespace artseg::segment
