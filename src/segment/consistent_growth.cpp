@@ -9,7 +9,9 @@
 namespace artseg::segment {
 namespace {
 
-enum Decision : int32_t { kUnknown = -1, kRejected = 0, kTaken = 1 };
+// Per reference point: kTaken once in the part; the others are what decide()
+// found (kNearAxis: no frame moved it far enough to judge it).
+enum Decision : int32_t { kUnknown = -1, kRejected = 0, kTaken = 1, kConsistent = 2, kNearAxis = 3 };
 
 enum class Landing { kNoVote, kLanded, kMissed };
 
@@ -67,11 +69,14 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
                                     static_cast<int>(frames.size()), align::kMaxAlignFrames});
   const FrameMotions motions(estimate, frame_count);
   std::array<bool, align::kMaxAlignFrames> judges{};
+  int judge_count = 0;
   for (int f = 1; f < frame_count; ++f) {
     const auto fi = static_cast<size_t>(f);
     judges[fi] = frames[fi] != nullptr && visibility.images[fi].depth.counts != nullptr &&
                  std::abs(estimate.states_m_or_rad[fi]) > min_motion;
+    judge_count += judges[fi] ? 1 : 0;
   }
+  if (judge_count < settings.min_landed_frames) return 0;  // the motion cannot tell anything
   const Eigen::Vector3f axis_point = estimate.joint.point.cast<float>();
   const Eigen::Vector3f axis_direction = estimate.joint.direction.cast<float>();
   // The part's extent along the axis, and how much of it lies at the axis.
@@ -107,12 +112,13 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
     const Eigen::Vector3f radial = d - along * axis_direction;
     const float radius = radial.norm();
     if (radius < column_radius && std::abs(normal.dot(radial)) >= column_dot * radius) return kRejected;
-    int landed = 0, missed = 0;
+    int landed = 0, missed = 0, shifted = 0;
     for (int f = 1; f < frame_count; ++f) {
       const auto fi = static_cast<size_t>(f);
       if (!judges[fi]) continue;
       const Eigen::Vector3f moved = motions.moved(fi, p);
       if ((moved - p).squaredNorm() < min_shift2) continue;
+      ++shifted;
       const Eigen::Vector3f moved_normal = motions.rotation[fi] * normal;
       if (moved.normalized().dot(moved_normal) > grazing) continue;
       switch (landing_in(*visibility.camera, visibility.images[fi], *frames[fi], moved, moved_normal, labels,
@@ -122,9 +128,11 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
         case Landing::kNoVote: break;
       }
     }
-    const bool taken = landed >= settings.min_landed_frames &&
-                       static_cast<double>(missed) <= settings.max_missed_fraction * static_cast<double>(landed + missed);
-      return taken ? kTaken : kRejected;
+    if (shifted == 0) return kNearAxis;
+    const bool consistent =
+        landed >= settings.min_landed_frames &&
+        static_cast<double>(missed) <= settings.max_missed_fraction * static_cast<double>(landed + missed);
+    return consistent ? kConsistent : kRejected;
   };
 
   const auto tolerance = static_cast<float>(
@@ -134,17 +142,24 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
     scratch.cluster_of[k] = flags[k] != 0 ? kTaken : kUnknown;
     if (flags[k] != 0) scratch.queue[tail++] = static_cast<uint32_t>(k);
   }
+  const auto agree = static_cast<float>(settings.normal_agree_dot);
   size_t added = 0;
   while (head < tail) {
-    const Eigen::Vector3f& p = reference.positions_m[scratch.queue[head++]];
-    reference.tree.radius_search(p, tolerance, [&](uint32_t other, float) {
-      if (scratch.cluster_of[other] != kUnknown) return;
-      scratch.cluster_of[other] = decide(other);
-      if (scratch.cluster_of[other] == kTaken) {
-        flags[other] = 1;
-        scratch.queue[tail++] = other;
-        ++added;
-      }
+    const uint32_t from = scratch.queue[head++];
+    reference.tree.radius_search(reference.positions_m[from], tolerance, [&](uint32_t other, float) {
+      int32_t& state = scratch.cluster_of[other];
+      if (state == kTaken || state == kRejected) return;
+      if (state == kUnknown) state = decide(other);
+      // A point at the axis, which no frame could judge, continues the surface
+      // of the part point that reached it (the middle of a seat).
+      const bool take = state == kConsistent ||
+                        (state == kNearAxis &&
+                         reference.normals[other].dot(reference.normals[from]) >= agree);
+      if (!take) return;
+      state = kTaken;
+      flags[other] = 1;
+      scratch.queue[tail++] = other;
+      ++added;
     });
   }
   return added;

@@ -11,7 +11,9 @@
 // point is within the static threshold of the depth along its ray, on a
 // surface of a consistent normal, and in (almost) no frame does the frame see
 // through where it should be. Only frames that moved the point at least
-// min_shift_m judge (a point near the axis lands on itself whatever it is).
+// min_shift_m judge (a point near the axis lands on itself whatever it is);
+// one that no frame moved that far (the middle of the seat) is taken from a
+// part neighbour whose normal agrees with its own.
 //
 // Where it stops: the static scene that is not a surface of revolution about
 // the axis (a chair's legs, a door's frame and wall) moves off itself and is

@@ -244,8 +244,20 @@ TEST_CASE("growth consistent with the motion: a turning seat, not its column or 
   REQUIRE(seat_total > 500);
   REQUIRE(floor_total > 1000);
   CHECK(added == seat_taken);
-  // Within 2.6 cm of the axis no frame moves the seat 3 cm: that disc is left.
+  // The rest: the seat's outline, where the normals from the depth image are
+  // off (2824 of 3054 taken).
   CHECK(seat_taken >= (seat_total * 9) / 10);
+  // The middle, within 2.3 cm of the axis, that no frame moved 3 cm, is taken
+  // too: it continues the seat's top.
+  size_t middle_total = 0, middle_taken = 0;
+  for (size_t k = 0; k < flags.size(); ++k) {
+    const Vec3 w = chair.world(k);
+    if (chair.reference_id[k] != kSeat || std::hypot(w.x(), w.y()) > 0.02) continue;
+    ++middle_total;
+    middle_taken += flags[k];
+  }
+  CHECK(middle_total > 5);
+  CHECK(middle_taken == middle_total);
   CHECK(column_taken == 0);
   CHECK(floor_taken == 0);
   (void)back_total;
