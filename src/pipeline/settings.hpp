@@ -10,6 +10,7 @@
 #include "segment/clustering.hpp"
 #include "segment/hidden_growth.hpp"
 #include "segment/mask_state.hpp"
+#include "segment/part_mask.hpp"
 #include "segment/projected_fill.hpp"
 #include "segment/vacated_growth.hpp"
 #include "track/hand_track.hpp"
@@ -26,6 +27,7 @@ struct EstimatorSettings {
   segment::ClusterSettings clusters;
   segment::GrowSettings grow;  // after the last pass, for the masks
   segment::AxisBandSettings axis_band;  // after it: a hinged part's strip along its axis
+  segment::PartMaskSettings part_mask;  // each frame's mask: the points that lie on the part, moved back
   segment::HiddenGrowSettings hidden_growth;  // each frame's mask over the faces the reference never saw
   segment::MaskStateSettings mask_state;  // the state each frame's mask is drawn at
   segment::ProjectedFillSettings projected_fill;  // ... and over its pixels without depth the moved part covers

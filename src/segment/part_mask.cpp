@@ -5,6 +5,27 @@
 #include "cloud/depth_noise.hpp"
 
 namespace artseg::segment {
+namespace {
+
+// Whether the reference surface around x_ref is the part (the vote of
+// part_mask.hpp): the nearest point's flag when it is set, else the flags of
+// the points within vote_radius_m, counted.
+bool on_part(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags, const Eigen::Vector3f& x_ref,
+             const cloud::Neighbor& nearest, float vote_radius_m) {
+  if (part_flags[static_cast<size_t>(nearest.index)] != 0) return true;
+  if (!(vote_radius_m > 0.0f)) return false;
+  size_t part = 0, other = 0;
+  reference.tree.radius_search(x_ref, vote_radius_m, [&](uint32_t index, float) {
+    if (part_flags[index] != 0) {
+      ++part;
+    } else {
+      ++other;
+    }
+  });
+  return part > other;
+}
+
+}  // namespace
 
 Box3f part_bounds(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags, float margin_m) {
   Box3f box;
@@ -22,7 +43,8 @@ size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> la
                  const cloud::RayTable& rays, const cloud::LabelSettings& range,
                  const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
                  const Box3f& part_box, const geometry::RigidMotion& T_ref_frame, float tau_m,
-                 Span<uint8_t> mask_out) {
+                 const PartMaskSettings& settings, Span<uint8_t> mask_out) {
+  const auto vote_radius_m = static_cast<float>(settings.vote_radius_factor * static_cast<double>(reference.voxel_m));
   const Eigen::Matrix3f rotation = T_ref_frame.rotation.cast<float>();
   const Eigen::Vector3f translation = T_ref_frame.translation.cast<float>();
   size_t count = 0;
@@ -38,7 +60,7 @@ size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> la
       const Eigen::Vector3f x_ref = rotation * x + translation;
       if (!part_box.contains(x_ref)) continue;
       const cloud::Neighbor moved = reference.tree.nearest(x_ref, tau_m);
-      if (!moved.found() || part_flags[static_cast<size_t>(moved.index)] == 0) continue;
+      if (!moved.found() || !on_part(reference, part_flags, x_ref, moved, vote_radius_m)) continue;
       if (label == cloud::PixelLabel::kPerson) {
         // The person mask is a segmenter's guess, grown twice over (by the
         // segmenter and by the labels). The depth says where the person
@@ -54,8 +76,8 @@ size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> la
       }
       if (label == cloud::PixelLabel::kStatic) {
         const cloud::Neighbor still = reference.tree.nearest(x, tau_m);
-        if (still.found() && part_flags[static_cast<size_t>(still.index)] == 0 &&
-            still.squared_distance_m2 < moved.squared_distance_m2) {
+        if (still.found() && still.squared_distance_m2 < moved.squared_distance_m2 &&
+            !on_part(reference, part_flags, x, still, vote_radius_m)) {
           continue;  // the static scene explains it better
         }
       }

@@ -1,6 +1,7 @@
 // The moving part's pixels in any frame (ALGORITHM.md stage 5, last point): a
 // pixel is on the part when its point, moved back to the reference by the
-// frame's state, lies on the segmented part, unless the pixel is static and
+// frame's state, lies on the segmented part (its nearest reference point is
+// on the part, or most of those within a vote radius are), unless the pixel is static and
 // its point, left where it is, lies on the non-part scene (explained by the
 // static scene). A pixel under the person mask is on the part only when its
 // point, moved back, lies on the part's surface within the static threshold
@@ -24,6 +25,16 @@ struct Box3f {
   }
 };
 
+struct PartMaskSettings {
+  // A point whose nearest reference point is not on the part is still taken
+  // when most reference points within vote_radius_factor * voxel_m of it are:
+  // the segmentation leaves single voxels out inside the part (a sliding
+  // door's face, whose points land on the door again in every frame, scatters
+  // holes a voxel wide). 0: the nearest point's flag alone. The catalog's
+  // IoU median: 0 0.819, 1.5 0.843, 2.2 0.844, 3.0 0.844 (every scene gains).
+  double vote_radius_factor = 2.0;
+};
+
 // The bounding box of the reference points with part_flags set, grown by margin_m.
 Box3f part_bounds(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags, float margin_m);
 
@@ -35,6 +46,6 @@ size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> la
                  const cloud::RayTable& rays, const cloud::LabelSettings& range,
                  const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
                  const Box3f& part_box, const geometry::RigidMotion& T_ref_frame, float tau_m,
-                 Span<uint8_t> mask_out);
+                 const PartMaskSettings& settings, Span<uint8_t> mask_out);
 
 }  // namespace artseg::segment

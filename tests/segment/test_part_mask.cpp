@@ -70,7 +70,7 @@ struct DoorBehindHand {
     const Span<const uint8_t> part(flags.data(), flags.size());
     part_mask(view(frame_mm), Span<const PixelLabel>(labels.data(), labels.size()), rays,
               artseg::cloud::LabelSettings{}, reference.cloud, part, part_bounds(reference.cloud, part, 0.03f),
-              artseg::geometry::RigidMotion{}, 0.03f, Span<uint8_t>(out.data(), out.size()));
+              artseg::geometry::RigidMotion{}, 0.03f, PartMaskSettings{}, Span<uint8_t>(out.data(), out.size()));
     return out;
   }
 };
@@ -95,4 +95,101 @@ TEST_CASE("part mask: the part seen under the grown person mask is the part; the
     }
   }
   CHECK(under_person == 29 * 29 - 9 * 9);  // the hand grown by 6 + 4 px on each side
+}
+
+namespace {
+
+// A door face (x < 0) and the cabinet face beside it (x > 0), one plane 2 m in
+// front of the camera, sampled every cm; the segmentation left every 5th
+// door point of every 5th row out (holes a voxel wide, as on the catalog's
+// sliding door). The frame sees the door slid by slide_m along x (in its
+// plane, so every pixel is static); the pixels the door left show the
+// cabinet. The oracle: a pixel is the door when its point, moved back, is
+// on the door, more than a vote radius plus a pixel from the door's edge.
+struct HoledDoor {
+  artseg::geometry::PinholeCamera camera = artseg::test::mini_camera();
+  artseg::test::OwnedCloud reference;
+  std::vector<uint8_t> flags;
+  std::vector<uint16_t> depth_mm;
+  std::vector<PixelLabel> labels;
+  std::vector<artseg::cloud::Vec2f> ray_storage;
+  artseg::cloud::RayTable rays;
+
+  HoledDoor() {
+    for (int i = -40; i <= 40; ++i) {
+      for (int j = -20; j <= 20; ++j) {
+        reference.add(Vec3f(0.01f * static_cast<float>(i), 0.01f * static_cast<float>(j), 2.0f), Vec3f(0, 0, -1), false);
+        const bool hole = (i + 40) % 5 == 2 && (j + 20) % 5 == 2;
+        flags.push_back(i < 0 && !hole ? 1 : 0);
+      }
+    }
+    reference.finish(0.01f);
+    const auto pixels = static_cast<size_t>(camera.width * camera.height);
+    depth_mm.assign(pixels, 2000);
+    const artseg::cloud::DepthView view{depth_mm.data(), camera.width, camera.height,
+                                        static_cast<size_t>(camera.width), 0.001};
+    labels.resize(pixels);
+    std::vector<uint8_t> scratch(pixels);
+    artseg::cloud::label_pixels(view, view, artseg::cloud::MaskView{}, artseg::cloud::LabelSettings{},
+                                Span<uint8_t>(scratch.data(), scratch.size()),
+                                Span<PixelLabel>(labels.data(), labels.size()));
+    ray_storage.resize(artseg::cloud::RayTable::entries(camera));
+    rays.build(camera, Span<artseg::cloud::Vec2f>(ray_storage.data(), ray_storage.size()));
+  }
+  std::vector<uint8_t> mask(float slide_m, const PartMaskSettings& settings) const {
+    std::vector<uint8_t> out(labels.size());
+    const Span<const uint8_t> part(flags.data(), flags.size());
+    artseg::geometry::RigidMotion T_ref_frame;
+    T_ref_frame.translation = artseg::Vec3(-static_cast<double>(slide_m), 0.0, 0.0);
+    part_mask(artseg::cloud::DepthView{depth_mm.data(), camera.width, camera.height,
+                                       static_cast<size_t>(camera.width), 0.001},
+              Span<const PixelLabel>(labels.data(), labels.size()), rays, artseg::cloud::LabelSettings{},
+              reference.cloud, part, part_bounds(reference.cloud, part, 0.03f), T_ref_frame, 0.03f, settings,
+              Span<uint8_t>(out.data(), out.size()));
+    return out;
+  }
+  // Counts the oracle's door pixels and those of them on the mask, and the
+  // mask's pixels the oracle puts off the door.
+  struct Tally {
+    size_t door = 0, door_on_mask = 0, off_door_on_mask = 0;
+  };
+  Tally tally(const std::vector<uint8_t>& mask, float slide_m) const {
+    Tally t;
+    const double margin_m = 0.02 + 2.0 / camera.fx;  // vote radius + a pixel at 2 m
+    for (int v = 0; v < camera.height; ++v) {
+      for (int u = 0; u < camera.width; ++u) {
+        const double x_m = (u - camera.cx) / camera.fx * 2.0, y_m = (v - camera.cy) / camera.fy * 2.0;
+        const double x_ref_m = x_m - slide_m;
+        if (std::abs(y_m) > 0.15 || x_ref_m < -0.35 || x_ref_m > 0.35) continue;
+        const bool on_mask = mask[static_cast<size_t>(v * camera.width + u)] == 255;
+        if (x_ref_m < -margin_m && x_m < -margin_m) {
+          ++t.door;
+          if (on_mask) ++t.door_on_mask;
+        } else if (x_ref_m > margin_m || x_m > margin_m) {
+          if (on_mask) ++t.off_door_on_mask;
+        }
+      }
+    }
+    return t;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("part mask: voxel-wide holes in the segmented part are voted over; the coplanar cabinet stays out") {
+  const HoledDoor scene;
+  PartMaskSettings no_vote;
+  no_vote.vote_radius_factor = 0.0;
+  for (const float slide_m : {0.0f, -0.06f}) {
+    INFO("slide " << slide_m << " m");
+    const HoledDoor::Tally voted = scene.tally(scene.mask(slide_m, PartMaskSettings{}), slide_m);
+    const HoledDoor::Tally nearest = scene.tally(scene.mask(slide_m, no_vote), slide_m);
+    REQUIRE(voted.door > 500);
+    CHECK(voted.door_on_mask == voted.door);
+    CHECK(voted.off_door_on_mask == 0);
+    CHECK(nearest.off_door_on_mask == 0);
+    // The nearest point's flag alone loses the pixels over the holes (about
+    // one in 25 of the door's points).
+    CHECK(nearest.door_on_mask < voted.door - voted.door / 50);
+  }
 }
