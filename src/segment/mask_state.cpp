@@ -44,8 +44,8 @@ double mask_state(const geometry::PinholeCamera& camera, const cloud::DepthView&
       if (!pixel_of(camera, image, p, pixel)) continue;
       const cloud::PixelLabel label = labels[pixel.index];
       if (label == cloud::PixelLabel::kInvalid || label == cloud::PixelLabel::kPerson) continue;
+      // Not invalid: the labels saw a depth within range there (depth_or_zero_m > 0).
       const double z_seen_m = cloud::depth_or_zero_m(depth.at(pixel.u, pixel.v), depth.unit_m, range);
-      if (z_seen_m <= 0.0) continue;
       const double z_m = static_cast<double>(p.z());
       const double threshold_m =
           cloud::static_threshold_m(z_m, range.static_min_threshold_m, range.static_sigma_factor);
@@ -67,13 +67,20 @@ double mask_state(const geometry::PinholeCamera& camera, const cloud::DepthView&
   if (!(coarse > 0.0) || !(fine > 0.0) || !(half_width > 0.0)) return state;
 
   const double reported = score(state);
+  // A point adds at most 1, so no state scores above the scored points: when
+  // even that would not beat the reported state by the margin, the scan could
+  // not change the answer, and once a state reaches it no later one can
+  // (both stops leave the result as the full scan's).
+  const auto ceiling = static_cast<double>(scored);
+  const double margin = settings.min_gain_fraction * ceiling;
+  if (!(ceiling - reported > margin)) return state;
   double best_score = reported;
   double best = state;
   // Scans centre +- half at step, keeping the first best (the scan runs
   // outward from the centre, so ties go to the state nearest it).
   const auto scan = [&](double centre, double half, double step) {
     const auto steps = static_cast<int>(std::floor(half / step + 1e-9));
-    for (int i = 1; i <= steps; ++i) {
+    for (int i = 1; i <= steps && best_score < ceiling; ++i) {
       for (int sign = -1; sign <= 1; sign += 2) {
         const double m = centre + sign * i * step;
         const double s = score(m);
@@ -86,7 +93,6 @@ double mask_state(const geometry::PinholeCamera& camera, const cloud::DepthView&
   };
   scan(state, half_width, coarse);
   scan(best, coarse, fine);
-  const double margin = settings.min_gain_fraction * static_cast<double>(scored);
   return best_score - reported > margin ? best : state;
 }
 

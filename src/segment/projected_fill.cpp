@@ -61,9 +61,11 @@ size_t fill_unmeasured_part(const geometry::PinholeCamera& camera, const cloud::
       }
     }
   };
-  // Pass 1: the covered pixels without depth, not under the person mask.
+  // Pass 1: the covered pixels without depth (none, or beyond the labels'
+  // range: depth_or_zero_m, as the rim pass and the labels read it), not
+  // under the person mask.
   for_each_splat_pixel([&](int u, int v, size_t pixel, float) {
-    if (mask[pixel] != 0 || depth.at(u, v) != 0) return;
+    if (mask[pixel] != 0 || cloud::depth_or_zero_m(depth.at(u, v), depth.unit_m, range) > 0.0f) return;
     if (person.present() && person.at(u, v)) return;
     mask[pixel] = kPredicted;
   });

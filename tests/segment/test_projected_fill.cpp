@@ -212,3 +212,20 @@ TEST_CASE("projected fill: a hole in the panel's depth is taken whole, the room 
   CHECK(band_wall_taken == 0);
   CHECK(band_part_taken >= 2 * 39);
 }
+
+TEST_CASE("projected fill: a depth beyond the labels' range is no measurement, as the labels read it") {
+  // The swung panel's dropped pixels read 9 m instead of 0 (beyond
+  // LabelSettings::max_depth_m): pass 1 must take them exactly as it takes 0.
+  EdgeOnDoor d;
+  std::vector<uint8_t> with_zero(d.part.size(), 0);
+  const size_t added_zero = d.fill(with_zero);
+  REQUIRE(added_zero > 100);
+  for (size_t k = 0; k < d.part.size(); ++k) {
+    if (d.frame_mm[k] == 0 && d.part[k] != 0) d.frame_mm[k] = 9000;
+  }
+  REQUIRE(9.0 > artseg::cloud::LabelSettings{}.max_depth_m);
+  std::vector<uint8_t> with_far(d.part.size(), 0);
+  const size_t added_far = d.fill(with_far);
+  CHECK(added_far == added_zero);
+  CHECK(with_far == with_zero);
+}
