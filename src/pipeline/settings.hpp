@@ -12,6 +12,7 @@
 #include "segment/mask_state.hpp"
 #include "segment/part_mask.hpp"
 #include "segment/projected_fill.hpp"
+#include "segment/surface_growth.hpp"
 #include "segment/vacated_growth.hpp"
 #include "track/hand_track.hpp"
 
@@ -28,6 +29,7 @@ struct EstimatorSettings {
   segment::GrowSettings grow;  // after the last pass, for the masks
   segment::AxisBandSettings axis_band;  // after it: a hinged part's strip along its axis
   segment::PartMaskSettings part_mask;  // each frame's mask: the points that lie on the part, moved back
+  segment::SurfaceGrowSettings surface_growth;  // ... over its seen surface the segmentation left out
   segment::HiddenGrowSettings hidden_growth;  // each frame's mask over the faces the reference never saw
   segment::MaskStateSettings mask_state;  // the state each frame's mask is drawn at
   segment::ProjectedFillSettings projected_fill;  // ... and over its pixels without depth the moved part covers

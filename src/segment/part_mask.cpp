@@ -5,11 +5,7 @@
 #include "cloud/depth_noise.hpp"
 
 namespace artseg::segment {
-namespace {
 
-// Whether the reference surface around x_ref is the part (the vote of
-// part_mask.hpp): the nearest point's flag when it is set, else the flags of
-// the points within vote_radius_m, counted.
 bool on_part(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags, const Eigen::Vector3f& x_ref,
              const cloud::Neighbor& nearest, float vote_radius_m) {
   if (part_flags[static_cast<size_t>(nearest.index)] != 0) return true;
@@ -24,8 +20,6 @@ bool on_part(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
   });
   return part > other;
 }
-
-}  // namespace
 
 Box3f part_bounds(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags, float margin_m) {
   Box3f box;

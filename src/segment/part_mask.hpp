@@ -35,6 +35,12 @@ struct PartMaskSettings {
   double vote_radius_factor = 2.0;
 };
 
+// Whether the reference surface around x_ref is the part: the flag of its
+// nearest reference point (found) when set, else the vote of the points
+// within vote_radius_m (more on the part than off it).
+bool on_part(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags, const Eigen::Vector3f& x_ref,
+             const cloud::Neighbor& nearest, float vote_radius_m);
+
 // The bounding box of the reference points with part_flags set, grown by margin_m.
 Box3f part_bounds(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags, float margin_m);
 
