@@ -656,7 +656,7 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
                      settings_.part_mask, pixel_scratch_);
   segment::grow_mask_over_surface(view, labels, rays_, settings_.cloud.labels, background_cloud_, part_flags,
                                   solution_.part_box, T_ref_frame, static_cast<float>(settings_.candidates.tau_m),
-                                  settings_.part_mask, settings_.surface_growth, pixel_scratch_);
+                                  settings_.part_mask, settings_.surface_growth, pixel_scratch_, background);
   segment::grow_mask_over_hidden(view, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
                                  settings_.cloud.labels, camera_, background, T_ref_frame, settings_.hidden_growth,
                                  pixel_scratch_);

@@ -12,13 +12,27 @@ size_t grow_mask_over_surface(const cloud::DepthView& depth, Span<const cloud::P
                               const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
                               const Box3f& part_box, const geometry::RigidMotion& T_ref_frame, float tau_m,
                               const PartMaskSettings& part_mask, const SurfaceGrowSettings& settings,
-                              Span<uint8_t> mask) {
+                              Span<uint8_t> mask, const cloud::DepthView& reference_depth) {
   if (!settings.enabled || depth.width <= 0 || depth.height <= 0 || reference.count == 0) return 0;
   const Eigen::Matrix3f rotation = T_ref_frame.rotation.cast<float>();
   const Eigen::Vector3f translation = T_ref_frame.translation.cast<float>();
   const auto vote_radius_m = static_cast<float>(part_mask.vote_radius_factor * static_cast<double>(reference.voxel_m));
   const auto qualifies = [&](size_t pixel, float z_m) {
-    if (labels[pixel] != cloud::PixelLabel::kStatic) return false;
+    const cloud::PixelLabel label = labels[pixel];
+    if (label != cloud::PixelLabel::kStatic && label != cloud::PixelLabel::kDynamic) return false;
+    if (label == cloud::PixelLabel::kDynamic) {
+      // Farther than the reference at its own pixel: seen through where the
+      // part was (what an opened lid uncovers), not the part.
+      const auto width = static_cast<size_t>(depth.width);
+      const float behind_m = cloud::depth_or_zero_m(
+          reference_depth.at(static_cast<int>(pixel % width), static_cast<int>(pixel / width)), reference_depth.unit_m,
+          range);
+      if (behind_m > 0.0f &&
+          static_cast<double>(z_m - behind_m) >
+              cloud::static_threshold_m(behind_m, range.static_min_threshold_m, range.static_sigma_factor)) {
+        return false;
+      }
+    }
     const Eigen::Vector3f x = rays.point(pixel, z_m);
     const Eigen::Vector3f x_ref = rotation * x + translation;
     if (!part_box.contains(x_ref)) return false;
@@ -31,6 +45,7 @@ size_t grow_mask_over_surface(const cloud::DepthView& depth, Span<const cloud::P
     if (off_surface_m > cloud::static_threshold_m(z_m, range.static_min_threshold_m, range.static_sigma_factor)) {
       return false;
     }
+    if (label == cloud::PixelLabel::kDynamic) return true;  // the static scene does not explain it
     const cloud::Neighbor still = reference.tree.nearest(x, tau_m);
     return still.found() && on_part(reference, part_flags, x, still, vote_radius_m);
   };

@@ -50,11 +50,13 @@ struct StripDoor {
   }
   double x_m(int u) const { return (u - camera.cx) / camera.fx * 2.0; }
   double y_m(int v) const { return (v - camera.cy) / camera.fy * 2.0; }
-  std::vector<uint16_t> render(double slide_m) const {
+  // The door slid by slide_m along x and pulled by pull_m toward the camera.
+  std::vector<uint16_t> render(double slide_m, double pull_m = 0.0) const {
     std::vector<uint16_t> mm(static_cast<size_t>(camera.width * camera.height));
+    const auto door_mm = static_cast<uint16_t>(std::lround(1000.0 * (2.0 - pull_m)));
     for (int v = 0; v < camera.height; ++v) {
       for (int u = 0; u < camera.width; ++u) {
-        mm[static_cast<size_t>(v * camera.width + u)] = x_m(u) < slide_m ? 2000 : 2025;
+        mm[static_cast<size_t>(v * camera.width + u)] = x_m(u) < slide_m ? door_mm : 2025;
       }
     }
     return mm;
@@ -63,8 +65,9 @@ struct StripDoor {
     return artseg::cloud::DepthView{mm.data(), camera.width, camera.height, static_cast<size_t>(camera.width), 0.001};
   }
   // part_mask(), then grow_mask_over_surface() when grow.
-  std::vector<uint8_t> mask(double slide_m, const SurfaceGrowSettings& grow, size_t* added = nullptr) const {
-    const std::vector<uint16_t> frame_mm = render(slide_m);
+  std::vector<uint8_t> mask(double slide_m, const SurfaceGrowSettings& grow, size_t* added = nullptr,
+                            double pull_m = 0.0) const {
+    const std::vector<uint16_t> frame_mm = render(slide_m, pull_m);
     std::vector<PixelLabel> labels(frame_mm.size());
     std::vector<uint8_t> scratch(frame_mm.size());
     artseg::cloud::label_pixels(view(frame_mm), view(background_mm), artseg::cloud::MaskView{},
@@ -73,14 +76,15 @@ struct StripDoor {
     const Span<const uint8_t> part(flags.data(), flags.size());
     const Box3f box = part_bounds(reference.cloud, part, 0.03f);
     artseg::geometry::RigidMotion T_ref_frame;
-    T_ref_frame.translation = artseg::Vec3(-slide_m, 0.0, 0.0);
+    T_ref_frame.translation = artseg::Vec3(-slide_m, 0.0, pull_m);
     std::vector<uint8_t> out(frame_mm.size());
     const Span<const PixelLabel> label_span(labels.data(), labels.size());
     part_mask(view(frame_mm), label_span, rays, artseg::cloud::LabelSettings{}, reference.cloud, part, box,
               T_ref_frame, 0.03f, PartMaskSettings{}, Span<uint8_t>(out.data(), out.size()));
     const size_t grown =
         grow_mask_over_surface(view(frame_mm), label_span, rays, artseg::cloud::LabelSettings{}, reference.cloud, part,
-                               box, T_ref_frame, 0.03f, PartMaskSettings{}, grow, Span<uint8_t>(out.data(), out.size()));
+                               box, T_ref_frame, 0.03f, PartMaskSettings{}, grow, Span<uint8_t>(out.data(), out.size()),
+                               view(background_mm));
     if (added != nullptr) *added = grown;
     return out;
   }
@@ -147,4 +151,18 @@ TEST_CASE("surface growth: at rest the static scene explains the strip (it stays
   CHECK(t.strip_on_mask == 0);
   CHECK(t.off_door_on_mask == 0);
   CHECK(added == 0);
+}
+
+TEST_CASE("surface growth: a door pulled toward the camera (dynamic pixels) gets its strip; the cabinet does not") {
+  const StripDoor scene;
+  SurfaceGrowSettings off;
+  off.enabled = false;
+  const double pull_m = 0.05;  // 5 cm in front of where the reference saw it: dynamic
+  const StripDoor::Tally grown = scene.tally(scene.mask(0.0, SurfaceGrowSettings{}, nullptr, pull_m), 0.0);
+  const StripDoor::Tally plain = scene.tally(scene.mask(0.0, off, nullptr, pull_m), 0.0);
+  REQUIRE(grown.strip > 50);
+  CHECK(plain.strip_on_mask == 0);
+  CHECK(grown.strip_on_mask == grown.strip);
+  CHECK(grown.door_on_mask == grown.door);
+  CHECK(grown.off_door_on_mask == 0);
 }
