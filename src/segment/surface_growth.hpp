@@ -38,7 +38,8 @@ struct SurfaceGrowSettings {
   // (0.005: 1.35 cm at 2.7 m, under the sliding door's 2.5 cm step to the
   // cabinet face). The catalog's IoU median with static pixels only: 0.005
   // and 0.008 0.856 (sliding door 0.844 -> 0.935, no scene loses); with the
-  // dynamic ones too 0.859 (drawers +0.004..0.023, no scene loses).
+  // dynamic ones too 0.859 (drawers +0.004..0.023, no scene loses); 0.008
+  // 0.860 (+0.001..0.007 on 11 scenes), kept below the door's step instead.
   double continuity_factor = 0.005;
   int max_sweeps = 8;
 };
