@@ -30,22 +30,22 @@ void KdTree::build(const Vec3f* positions, size_t count, Span<uint32_t> order, S
   keys_ = keys.size() >= count ? keys : Span<KdSortKey>();
   if (count > 0) {
     for (size_t k = 0; k < count; ++k) order_[k] = static_cast<uint32_t>(k);
-    build_recursive(0, 0, count);
+    Box root;
+    root.reset(positions_[0]);
+    for (size_t k = 1; k < count; ++k) root.grow(positions_[k]);
+    build_recursive(0, 0, count, root);
   }
   keys_ = Span<KdSortKey>();
 }
 
-void KdTree::build_recursive(size_t node, size_t lo, size_t hi) {
+// Node k's box is made by its parent (the root's by build), from its points
+// in order_ in their final order, the first point then the others in turn:
+// the same min/max sequence as a pass over the node's own range.
+void KdTree::build_recursive(size_t node, size_t lo, size_t hi, const Box& box) {
   KdNode& n = nodes_[node];
-  Vec3f low = positions_[order_[lo]];
-  Vec3f high = low;
-  for (size_t k = lo + 1; k < hi; ++k) {
-    low = low.cwiseMin(positions_[order_[k]]);
-    high = high.cwiseMax(positions_[order_[k]]);
-  }
   for (int a = 0; a < 3; ++a) {
-    n.box_low[a] = low[a];
-    n.box_high[a] = high[a];
+    n.box_low[a] = box.low[a];
+    n.box_high[a] = box.high[a];
   }
   n.box_low[3] = 0.0f;  // the fourth coordinate of every box (see KdNode)
   n.box_high[3] = 0.0f;
@@ -55,8 +55,10 @@ void KdTree::build_recursive(size_t node, size_t lo, size_t hi) {
   }
   // Split along the axis of largest extent at the median.
   Eigen::Index axis = 0;
-  (high - low).maxCoeff(&axis);
+  (box.high - box.low).maxCoeff(&axis);
   const size_t mid = lo + (hi - lo) / 2;
+  Box left;
+  Box right;
   if (keys_.empty()) {
     uint32_t* first = order_.data() + lo;
     std::nth_element(first, order_.data() + mid, order_.data() + hi,
@@ -65,6 +67,10 @@ void KdTree::build_recursive(size_t node, size_t lo, size_t hi) {
                        const float pb = positions_[b][axis];
                        return pa < pb || (pa == pb && a < b);  // total order: deterministic
                      });
+    left.reset(positions_[order_[lo]]);
+    for (size_t k = lo + 1; k < mid; ++k) left.grow(positions_[order_[k]]);
+    right.reset(positions_[order_[mid]]);
+    for (size_t k = mid + 1; k < hi; ++k) right.grow(positions_[order_[k]]);
   } else {
     // The same comparisons on copies of the coordinates: nth_element moves
     // the keys exactly as it would move the indices, so the order is the same.
@@ -73,11 +79,23 @@ void KdTree::build_recursive(size_t node, size_t lo, size_t hi) {
                      [](const KdSortKey& a, const KdSortKey& b) {
                        return a.value < b.value || (a.value == b.value && a.index < b.index);
                      });
-    for (size_t k = lo; k < hi; ++k) order_[k] = keys_[k].index;
+    // Back into order_, making the children's boxes on the way.
+    order_[lo] = keys_[lo].index;
+    left.reset(positions_[order_[lo]]);
+    for (size_t k = lo + 1; k < mid; ++k) {
+      order_[k] = keys_[k].index;
+      left.grow(positions_[order_[k]]);
+    }
+    order_[mid] = keys_[mid].index;
+    right.reset(positions_[order_[mid]]);
+    for (size_t k = mid + 1; k < hi; ++k) {
+      order_[k] = keys_[k].index;
+      right.grow(positions_[order_[k]]);
+    }
   }
   n.axis = static_cast<uint8_t>(axis);
-  build_recursive(2 * node + 1, lo, mid);
-  build_recursive(2 * node + 2, mid, hi);
+  build_recursive(2 * node + 1, lo, mid, left);
+  build_recursive(2 * node + 2, mid, hi, right);
 }
 
 Neighbor KdTree::nearest(const Vec3f& query, float max_distance_m) const {

@@ -135,7 +135,17 @@ class KdTree {
   }
 
  private:
-  void build_recursive(size_t node, size_t lo, size_t hi);
+  // The bounding box of a node's points while the tree is built.
+  struct Box {
+    Vec3f low;
+    Vec3f high;
+    void reset(const Vec3f& p) { low = high = p; }
+    void grow(const Vec3f& p) {
+      low = low.cwiseMin(p);
+      high = high.cwiseMax(p);
+    }
+  };
+  void build_recursive(size_t node, size_t lo, size_t hi, const Box& box);
   // The smallest (squared distance, index) below bound2, or none (best's
   // distance is then bound2).
   Neighbor nearest_below(const Vec3f& query, float bound2) const;
