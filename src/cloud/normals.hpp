@@ -39,17 +39,20 @@ namespace detail {
 #endif
 
 // The one implementation of both forms: depth_at(u, v) is the valid depth of
-// an in-image pixel in metres, or 0.
-template <typename DepthAt>
-bool normal_from(const DepthAt& depth_at, int width, int height, const RayTable& rays, int u, int v,
-                 float z_m, const NormalSettings& settings, Vec3f& normal_out) {
+// an in-image pixel in metres, or 0. kInside: the caller checked that the
+// whole window (half_window_px each side) is in the image, so no neighbour
+// needs a bounds test (the same neighbours, the same arithmetic).
+template <bool kInside, typename DepthAt>
+ARTSEG_NORMAL_INLINE inline bool normal_in(const DepthAt& depth_at, int width, int height, const RayTable& rays,
+                                           int u, int v, float z_m, const NormalSettings& settings,
+                                           Vec3f& normal_out) {
   const float max_change_m = static_cast<float>(settings.max_depth_change_factor) * z_m;
   const auto at = [width](int x, int y) ARTSEG_NORMAL_INLINE {
     return static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
   };
   // The 3D point at (x, y) when its depth is valid and within max_change of z_m.
   const auto neighbour = [&](int x, int y, Vec3f& out) ARTSEG_NORMAL_INLINE {
-    if (x < 0 || y < 0 || x >= width || y >= height) return false;
+    if (!kInside && (x < 0 || y < 0 || x >= width || y >= height)) return false;
     const float z = depth_at(x, y);
     if (z <= 0.0f || std::abs(z - z_m) > max_change_m) return false;
     out = rays.point(at(x, y), z);
@@ -89,6 +92,16 @@ bool normal_from(const DepthAt& depth_at, int width, int height, const RayTable&
     if (half == 1) break;
   }
   return false;
+}
+
+template <typename DepthAt>
+bool normal_from(const DepthAt& depth_at, int width, int height, const RayTable& rays, int u, int v,
+                 float z_m, const NormalSettings& settings, Vec3f& normal_out) {
+  const int reach = settings.half_window_px;  // the window's widest offset (halves only shrink it)
+  if (u >= reach && v >= reach && u < width - reach && v < height - reach) {
+    return normal_in<true>(depth_at, width, height, rays, u, v, z_m, settings, normal_out);
+  }
+  return normal_in<false>(depth_at, width, height, rays, u, v, z_m, settings, normal_out);
 }
 
 #undef ARTSEG_NORMAL_INLINE
