@@ -35,16 +35,16 @@ size_t pixel_of(const Sample& s, int width) {
 float depth_of(const Sample& s, const FrameInputs& in) { return in.table.metres(in.depth.at(s.u, s.v)); }
 
 // The slot of key in the table: its cell, or the empty slot where it goes.
-size_t find_slot(const VoxelScratch& scratch, int64_t key) {
-  const size_t mask = scratch.cells.size() - 1;
+size_t find_slot(Span<const VoxelScratch::Cell> table, int64_t key) {
+  const size_t mask = table.size() - 1;
   size_t slot = static_cast<size_t>(hash_key(key)) & mask;
-  while (scratch.cells[slot].key != kEmptyKey && scratch.cells[slot].key != key) slot = (slot + 1) & mask;
+  while (table[slot].key != kEmptyKey && table[slot].key != key) slot = (slot + 1) & mask;
   return slot;
 }
 
 // Empties the cells insertion_order[begin, end) names (the table held only those).
-void clear_inserted(VoxelScratch& scratch, size_t begin, size_t end) {
-  for (size_t k = begin; k < end; ++k) scratch.cells[scratch.insertion_order[k]].key = kEmptyKey;
+void clear_inserted(Span<VoxelScratch::Cell> table, const VoxelScratch& scratch, size_t begin, size_t end) {
+  for (size_t k = begin; k < end; ++k) table[scratch.insertion_order[k]].key = kEmptyKey;
 }
 
 // Forgets the remembered keys (a pass's table changes between passes).
@@ -61,7 +61,7 @@ VoxelScratch::RecentKey& recent_of(VoxelScratch& scratch, const Sample& s) {
 // was. A key equal to the previous sample's or to the last one of its column
 // (mod kRecentKeys) is in the table already: no probe.
 bool run_fits(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t cells_before, size_t limit,
-              VoxelScratch& scratch) {
+              Span<VoxelScratch::Cell> table, VoxelScratch& scratch) {
   if (cells_before >= limit) return run.count == 0;
   // Each sample makes at most one cell.
   if (run.count <= limit - cells_before) return true;
@@ -78,25 +78,25 @@ bool run_fits(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t
       if (key == last.key) recent = last;
       continue;
     }
-    const size_t slot = find_slot(scratch, key);
+    const size_t slot = find_slot(table, key);
     last = VoxelScratch::RecentKey{key, slot};
     recent = last;
-    if (scratch.cells[slot].key == key) continue;
+    if (table[slot].key == key) continue;
     if (cell_count == limit) {
       fits = false;
       break;
     }
-    scratch.cells[slot].key = key;
+    table[slot].key = key;
     scratch.insertion_order[cell_count++] = static_cast<uint32_t>(slot);
   }
-  clear_inserted(scratch, cells_before, cell_count);
+  clear_inserted(table, scratch, cells_before, cell_count);
   return fits;
 }
 
 // Adds the run's samples to the table at one edge, with their normals, until
 // a new cell would outnumber limit (the pass then stops, as a partial pass).
-void add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t limit, VoxelScratch& scratch,
-             size_t& cell_count) {
+void add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t limit, Span<VoxelScratch::Cell> table,
+             VoxelScratch& scratch, size_t& cell_count) {
   forget_recent(scratch);
   const float inverse_voxel = 1.0f / voxel_m;
   VoxelScratch::RecentKey last{kEmptyKey, 0};
@@ -112,8 +112,8 @@ void add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t 
     } else if (key == recent.key) {
       last = recent;
     } else {
-      const size_t slot = find_slot(scratch, key);
-      VoxelScratch::Cell& cell = scratch.cells[slot];
+      const size_t slot = find_slot(table, key);
+      VoxelScratch::Cell& cell = table[slot];
       if (cell.key == kEmptyKey) {
         if (cell_count == limit) return;
         cell = VoxelScratch::Cell{key, {0, 0, 0}, {0, 0, 0}, 0, static_cast<uint32_t>(pixel)};
@@ -122,7 +122,7 @@ void add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t 
       last = VoxelScratch::RecentKey{key, slot};
       recent = last;
     }
-    VoxelScratch::Cell& cell = scratch.cells[last.slot];
+    VoxelScratch::Cell& cell = table[last.slot];
     cell.sum[0] += p.x();
     cell.sum[1] += p.y();
     cell.sum[2] += p.z();
@@ -186,6 +186,10 @@ void VoxelScratch::reserve(Arena& arena, size_t cloud_capacity, size_t pixel_cou
   samples = arena.allocate<Sample>(pixel_count);
 }
 
+Span<VoxelScratch::Cell> VoxelScratch::table_for(size_t cell_limit) const {
+  return cells.first(std::min(cells.size(), next_power_of_two(2 * cell_limit + 1)));
+}
+
 void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
                        const RayTable& rays, const DepthTable& table, const Vec3f* roi_centre_m,
                        const CloudSettings& settings, VoxelScratch& scratch, FrameCloud& out) {
@@ -200,7 +204,10 @@ void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
     out.tree.build(out.positions_m.data(), 0, out.tree_order, out.tree_nodes);
     return;
   }
-  for (VoxelScratch::Cell& cell : scratch.cells) cell.key = kEmptyKey;
+  // The table of this build: at most half full (the cells' order, their
+  // first-seen order, does not depend on the table's size).
+  Span<VoxelScratch::Cell> cells = scratch.table_for(capacity);
+  for (VoxelScratch::Cell& cell : cells) cell.key = kEmptyKey;
   SampleRun dynamic_run;
   SampleRun static_run;
   gather(depth, labels, rays, table, roi_centre_m, settings.roi_radius_m, scratch, dynamic_run, static_run);
@@ -210,30 +217,30 @@ void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
   // max_coarsening times; the last edge stays even if it does not fit).
   const size_t dynamic_limit = capacity / 2;
   float dynamic_voxel_m = settings.voxel_m;
-  bool dynamic_fits = run_fits(dynamic_run, in, dynamic_voxel_m, 0, dynamic_limit, scratch);
+  bool dynamic_fits = run_fits(dynamic_run, in, dynamic_voxel_m, 0, dynamic_limit, cells, scratch);
   for (int step = 1; step <= settings.max_coarsening && !dynamic_fits; ++step) {
     dynamic_voxel_m *= settings.coarsening_factor;
-    dynamic_fits = run_fits(dynamic_run, in, dynamic_voxel_m, 0, dynamic_limit, scratch);
+    dynamic_fits = run_fits(dynamic_run, in, dynamic_voxel_m, 0, dynamic_limit, cells, scratch);
   }
   // The cells the dynamic pass makes: all of them, or the limit where it stops.
   size_t cell_count = 0;
-  add_run(dynamic_run, in, dynamic_voxel_m, dynamic_limit, scratch, cell_count);
+  add_run(dynamic_run, in, dynamic_voxel_m, dynamic_limit, cells, scratch, cell_count);
   // The static points into what is left, coarsened the same way. A trial
   // counts the static cells on their own, after the dynamic ones (the two
   // never share a key).
   float static_voxel_m = settings.voxel_m;
-  bool static_fits = run_fits(static_run, in, static_voxel_m, cell_count, capacity, scratch);
+  bool static_fits = run_fits(static_run, in, static_voxel_m, cell_count, capacity, cells, scratch);
   for (int step = 1; step <= settings.max_coarsening && !static_fits; ++step) {
     static_voxel_m *= settings.coarsening_factor;
-    static_fits = run_fits(static_run, in, static_voxel_m, cell_count, capacity, scratch);
+    static_fits = run_fits(static_run, in, static_voxel_m, cell_count, capacity, cells, scratch);
   }
-  add_run(static_run, in, static_voxel_m, capacity, scratch, cell_count);
+  add_run(static_run, in, static_voxel_m, capacity, cells, scratch, cell_count);
   out.dynamic_voxel_m = dynamic_voxel_m;
   out.truncated = !(dynamic_fits && static_fits);
   out.voxel_m = static_voxel_m;
   out.count = cell_count;
   for (size_t k = 0; k < cell_count; ++k) {
-    const VoxelScratch::Cell& cell = scratch.cells[scratch.insertion_order[k]];
+    const VoxelScratch::Cell& cell = cells[scratch.insertion_order[k]];
     const float inverse_count = 1.0f / static_cast<float>(cell.count);
     out.positions_m[k] = Vec3f(cell.sum[0], cell.sum[1], cell.sum[2]) * inverse_count;
     const Vec3f normal_sum(cell.normal_sum[0], cell.normal_sum[1], cell.normal_sum[2]);

@@ -81,6 +81,10 @@ struct VoxelScratch {
   // from the back (both in scan order when read toward the middle).
   Span<Sample> samples;
   void reserve(Arena& arena, size_t cloud_capacity, size_t pixel_count);
+  // The front of cells a table of at most cell_limit cells uses: at most half
+  // full (3/4 when cells is smaller), so a small cloud's probes and its
+  // clearing stay within a few hundred kilobytes instead of the whole table.
+  Span<Cell> table_for(size_t cell_limit) const;
 };
 
 // Builds out from the frame's depth and labels (from label_pixels). With
