@@ -260,7 +260,10 @@ TEST_CASE("voxel_key equals the std::floor form on every kind of coordinate") {
   std::vector<float> values{0.0f, -0.0f, 0.5f, -0.5f, 1.0f, -1.0f, -1e-30f, 1e-30f, 8388607.5f, -8388607.5f,
                             8388608.0f, -8388609.0f, 1099511627776.0f, -1099511627776.0f, 1099511562240.0f,
                             -1099511562240.0f, 3e38f, -3e38f, std::numeric_limits<float>::infinity(),
-                            -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN()};
+                            -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN(),
+                            // around 2^24 (every float whole) and 2^31 (the end of the 32-bit fast path)
+                            16777216.0f, -16777218.0f, 16777215.5f, -16777215.5f, 2147483520.0f, -2147483520.0f,
+                            2147483648.0f, -2147483648.0f, 2147483904.0f, -2147483904.0f, 4294967296.0f};
   std::mt19937_64 rng(5);
   artseg::test::Uniform<float> metres(-6.0f, 6.0f);
   for (int k = 0; k < 20000; ++k) values.push_back(metres(rng));
