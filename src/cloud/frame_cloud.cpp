@@ -34,6 +34,16 @@ size_t pixel_of(const Sample& s, int width) {
 
 float depth_of(const Sample& s, const FrameInputs& in) { return in.table.metres(in.depth.at(s.u, s.v)); }
 
+// normal_at's table form, bit for bit (the same template), inlined into the
+// pass that sums the normals instead of called for every pixel.
+bool normal_here(const FrameInputs& in, const Sample& s, float depth_m, Vec3f& normal_out) {
+  const DepthView& depth = in.depth;
+  const DepthTable& table = in.table;
+  const auto depth_at = [&depth, &table](int x, int y) { return table.metres(depth.at(x, y)); };
+  return detail::normal_from(depth_at, depth.width, depth.height, in.rays, s.u, s.v, depth_m, in.settings.normals,
+                             normal_out);
+}
+
 // The slot of key in the table: its cell, or the empty slot where it goes.
 size_t find_slot(Span<const VoxelScratch::Cell> table, int64_t key) {
   const size_t mask = table.size() - 1;
@@ -127,7 +137,7 @@ void add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t 
     cell.sum[1] += p.y();
     cell.sum[2] += p.z();
     Vec3f n = Vec3f::Zero();
-    if (normal_at(in.depth, in.table, in.rays, s.u, s.v, depth_m, in.settings.normals, n)) {
+    if (normal_here(in, s, depth_m, n)) {
       cell.normal_sum[0] += n.x();
       cell.normal_sum[1] += n.y();
       cell.normal_sum[2] += n.z();
