@@ -206,6 +206,68 @@ TEST_CASE("the keyed tree build gives the indirect build's order and nodes, ties
 
 namespace {
 
+// The obvious oracle of the boxes: node k covers order[lo, hi) (children
+// [lo, mid) and [mid, hi), mid = lo + (hi - lo) / 2); its box is the min and
+// max over those points, its axis the largest extent's (3 at a leaf).
+void check_boxes(const std::vector<Vec3f>& points, const std::vector<uint32_t>& order,
+                 const std::vector<KdNode>& nodes, size_t node, size_t lo, size_t hi, size_t& visited) {
+  Vec3f low = points[order[lo]];
+  Vec3f high = low;
+  for (size_t k = lo + 1; k < hi; ++k) {
+    for (Eigen::Index a = 0; a < 3; ++a) {
+      low[a] = std::min(low[a], points[order[k]][a]);
+      high[a] = std::max(high[a], points[order[k]][a]);
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    REQUIRE(nodes[node].box_low[a] == low[a]);
+    REQUIRE(nodes[node].box_high[a] == high[a]);
+  }
+  REQUIRE(nodes[node].box_low[3] == 0.0f);
+  REQUIRE(nodes[node].box_high[3] == 0.0f);
+  ++visited;
+  if (hi - lo <= KdTree::kLeafSize) {
+    REQUIRE(nodes[node].axis == 3);
+    return;
+  }
+  Eigen::Index axis = 0;
+  (high - low).maxCoeff(&axis);
+  REQUIRE(nodes[node].axis == axis);
+  const size_t mid = lo + (hi - lo) / 2;
+  // A median split: no point on the left beyond any on the right.
+  float left_max = points[order[lo]][axis];
+  for (size_t k = lo; k < mid; ++k) left_max = std::max(left_max, points[order[k]][axis]);
+  for (size_t k = mid; k < hi; ++k) REQUIRE(points[order[k]][axis] >= left_max);
+  check_boxes(points, order, nodes, 2 * node + 1, lo, mid, visited);
+  check_boxes(points, order, nodes, 2 * node + 2, mid, hi, visited);
+}
+
+}  // namespace
+
+TEST_CASE("k-d tree boxes are the min and max over each node's points (both builds)") {
+  std::mt19937_64 rng(33);
+  for (const size_t n : {size_t{1}, size_t{16}, size_t{17}, size_t{33}, size_t{1000}, size_t{7000}}) {
+    for (const bool planar : {false, true}) {
+      const std::vector<Vec3f> points = random_cloud(rng, n, planar);
+      const Built indirect(points);
+      std::vector<uint32_t> order(n);
+      std::vector<KdNode> nodes(KdTree::node_capacity(n));
+      std::vector<KdSortKey> keys(n);
+      KdTree keyed;
+      keyed.build(points.data(), n, Span<uint32_t>(order.data(), order.size()),
+                  Span<KdNode>(nodes.data(), nodes.size()), Span<KdSortKey>(keys.data(), keys.size()));
+      size_t visited_indirect = 0;
+      size_t visited_keyed = 0;
+      check_boxes(points, indirect.order, indirect.nodes, 0, 0, n, visited_indirect);
+      check_boxes(points, order, nodes, 0, 0, n, visited_keyed);
+      CHECK(visited_keyed == visited_indirect);
+      CHECK(visited_keyed >= (n > KdTree::kLeafSize ? 3u : 1u));
+    }
+  }
+}
+
+namespace {
+
 // Points on a coarse grid: many equal distances, so ties decide the answers.
 std::vector<Vec3f> grid_cloud(std::mt19937_64& rng, size_t n) {
   std::uniform_int_distribution<int> cell(-6, 6);
