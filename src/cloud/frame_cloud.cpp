@@ -37,11 +37,9 @@ float depth_of(const Sample& s, const FrameInputs& in) { return in.table.metres(
 // normal_at's table form, bit for bit (the same template), inlined into the
 // pass that sums the normals instead of called for every pixel.
 bool normal_here(const FrameInputs& in, const Sample& s, float depth_m, Vec3f& normal_out) {
-  const DepthView& depth = in.depth;
   const DepthTable& table = in.table;
-  const auto depth_at = [&depth, &table](int x, int y) { return table.metres(depth.at(x, y)); };
-  return detail::normal_from(depth_at, depth.width, depth.height, in.rays, s.u, s.v, depth_m, in.settings.normals,
-                             normal_out);
+  const auto metres_of = [&table](uint16_t count) { return table.metres(count); };
+  return detail::normal_from(in.depth, metres_of, in.rays, s.u, s.v, depth_m, in.settings.normals, normal_out);
 }
 
 // The slot of key in the table: its cell, or the empty slot where it goes.

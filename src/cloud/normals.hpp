@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 
 #include "cloud/depth_table.hpp"
 #include "cloud/image_view.hpp"
@@ -38,33 +40,39 @@ namespace detail {
 #define ARTSEG_NORMAL_INLINE
 #endif
 
-// The one implementation of both forms: depth_at(u, v) is the valid depth of
-// an in-image pixel in metres, or 0. kInside: the caller checked that the
-// whole window (half_window_px each side) is in the image, so no neighbour
-// needs a bounds test (the same neighbours, the same arithmetic).
-template <bool kInside, typename DepthAt>
-ARTSEG_NORMAL_INLINE inline bool normal_in(const DepthAt& depth_at, int width, int height, const RayTable& rays,
+// The one implementation of both forms: metres_of(count) is the valid depth
+// of a depth count in metres, or 0. A neighbour is read at an offset from the
+// pixel's count and ray (no index computed per neighbour). kInside: the
+// caller checked that the whole window (half_window_px each side) is in the
+// image, so no neighbour needs a bounds test (the same neighbours, the same
+// arithmetic).
+template <bool kInside, typename MetresOf>
+ARTSEG_NORMAL_INLINE inline bool normal_in(const DepthView& depth, const MetresOf& metres_of, const RayTable& rays,
                                            int u, int v, float z_m, const NormalSettings& settings,
                                            Vec3f& normal_out) {
   const float max_change_m = static_cast<float>(settings.max_depth_change_factor) * z_m;
-  const auto at = [width](int x, int y) ARTSEG_NORMAL_INLINE {
-    return static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
-  };
-  // The 3D point at (x, y) when its depth is valid and within max_change of z_m.
-  const auto neighbour = [&](int x, int y, Vec3f& out) ARTSEG_NORMAL_INLINE {
-    if (!kInside && (x < 0 || y < 0 || x >= width || y >= height)) return false;
-    const float z = depth_at(x, y);
+  const int width = depth.width;
+  const int height = depth.height;
+  const uint16_t* count_here = depth.counts + static_cast<size_t>(v) * depth.stride + static_cast<size_t>(u);
+  const Vec2f* ray_here = &rays.ray(static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u));
+  const auto count_stride = static_cast<std::ptrdiff_t>(depth.stride);
+  const auto ray_stride = static_cast<std::ptrdiff_t>(width);
+  // The 3D point at (u + du, v + dv) when its depth is valid and within max_change of z_m.
+  const auto neighbour = [&](int du, int dv, Vec3f& out) ARTSEG_NORMAL_INLINE {
+    if (!kInside && (u + du < 0 || v + dv < 0 || u + du >= width || v + dv >= height)) return false;
+    const float z = metres_of(count_here[dv * count_stride + du]);
     if (z <= 0.0f || std::abs(z - z_m) > max_change_m) return false;
-    out = rays.point(at(x, y), z);
+    const Vec2f& r = ray_here[dv * ray_stride + du];
+    out = Vec3f(r.x() * z, r.y() * z, z);  // RayTable::point
     return true;
   };
-  const Vec3f centre = rays.point(at(u, v), z_m);
+  const Vec3f centre = rays.point(static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u), z_m);
   // The difference along one image axis: central where both sides are valid, one-sided otherwise.
   const auto axis_difference = [&](int du, int dv, Vec3f& out) ARTSEG_NORMAL_INLINE {
     Vec3f plus = Vec3f::Zero();
     Vec3f minus = Vec3f::Zero();
-    const bool has_plus = neighbour(u + du, v + dv, plus);
-    const bool has_minus = neighbour(u - du, v - dv, minus);
+    const bool has_plus = neighbour(du, dv, plus);
+    const bool has_minus = neighbour(-du, -dv, minus);
     if (has_plus && has_minus) {
       out = plus - minus;
     } else if (has_plus) {
@@ -94,14 +102,15 @@ ARTSEG_NORMAL_INLINE inline bool normal_in(const DepthAt& depth_at, int width, i
   return false;
 }
 
-template <typename DepthAt>
-bool normal_from(const DepthAt& depth_at, int width, int height, const RayTable& rays, int u, int v,
-                 float z_m, const NormalSettings& settings, Vec3f& normal_out) {
+template <typename MetresOf>
+ARTSEG_NORMAL_INLINE inline bool normal_from(const DepthView& depth, const MetresOf& metres_of, const RayTable& rays,
+                                             int u, int v, float z_m, const NormalSettings& settings,
+                                             Vec3f& normal_out) {
   const int reach = settings.half_window_px;  // the window's widest offset (halves only shrink it)
-  if (u >= reach && v >= reach && u < width - reach && v < height - reach) {
-    return normal_in<true>(depth_at, width, height, rays, u, v, z_m, settings, normal_out);
+  if (u >= reach && v >= reach && u < depth.width - reach && v < depth.height - reach) {
+    return normal_in<true>(depth, metres_of, rays, u, v, z_m, settings, normal_out);
   }
-  return normal_in<false>(depth_at, width, height, rays, u, v, z_m, settings, normal_out);
+  return normal_in<false>(depth, metres_of, rays, u, v, z_m, settings, normal_out);
 }
 
 #undef ARTSEG_NORMAL_INLINE

@@ -70,6 +70,47 @@ struct Images {
   MaskView person_view() const { return MaskView{person.data(), kW, kH, kStride}; }
 };
 
+// The normal rule written out plainly (every neighbour bounds-checked and
+// indexed on its own): the oracle of normal_at's offset-addressed template.
+bool plain_normal(const DepthView& depth, const RayTable& rays, const LabelSettings& range, int u, int v, float z_m,
+                  const NormalSettings& settings, Vec3f& normal_out) {
+  const float max_change_m = static_cast<float>(settings.max_depth_change_factor) * z_m;
+  const auto point = [&](int x, int y, float z) {
+    return rays.point(static_cast<size_t>(y) * static_cast<size_t>(depth.width) + static_cast<size_t>(x), z);
+  };
+  const auto neighbour = [&](int x, int y, Vec3f& out) {
+    if (!depth.contains(x, y)) return false;
+    const float z = depth_or_zero_m(depth.at(x, y), depth.unit_m, range);
+    if (z <= 0.0f || std::abs(z - z_m) > max_change_m) return false;
+    out = point(x, y, z);
+    return true;
+  };
+  const Vec3f centre = point(u, v, z_m);
+  const auto difference = [&](int du, int dv, Vec3f& out) {
+    Vec3f plus = Vec3f::Zero();
+    Vec3f minus = Vec3f::Zero();
+    const bool has_plus = neighbour(u + du, v + dv, plus);
+    const bool has_minus = neighbour(u - du, v - dv, minus);
+    if (!has_plus && !has_minus) return false;
+    out = has_plus ? (has_minus ? Vec3f(plus - minus) : Vec3f(plus - centre)) : Vec3f(centre - minus);
+    return true;
+  };
+  for (int half = settings.half_window_px; half >= 1; half /= 2) {
+    Vec3f du_vec = Vec3f::Zero();
+    Vec3f dv_vec = Vec3f::Zero();
+    if (difference(half, 0, du_vec) && difference(0, half, dv_vec)) {
+      Vec3f n = du_vec.cross(dv_vec);
+      const float length = n.norm();
+      if (length > 0.0f && std::isfinite(length)) {
+        n /= length;
+        normal_out = n.dot(centre) > 0.0f ? Vec3f(-n) : n;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 struct Tables {
   std::vector<Vec2f> ray_storage = std::vector<Vec2f>(static_cast<size_t>(kW * kH));
   std::vector<float> depth_storage = std::vector<float>(DepthTable::kEntries);
@@ -240,6 +281,9 @@ TEST_CASE("the depth table, table labels and table normals equal the direct conv
         const bool has_b = normal_at(view, tables.depth, tables.rays, u, v, z, NormalSettings{}, b);
         REQUIRE(has_a == has_b);
         CHECK(same_bits(a.data(), b.data(), 3));
+        Vec3f c = Vec3f::Zero();
+        REQUIRE(plain_normal(view, tables.rays, range, u, v, z, NormalSettings{}, c) == has_a);
+        CHECK(same_bits(a.data(), c.data(), 3));
         normals += has_a ? 1u : 0u;
       }
     }
