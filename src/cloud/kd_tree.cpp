@@ -30,12 +30,37 @@ void KdTree::build(const Vec3f* positions, size_t count, Span<uint32_t> order, S
   keys_ = keys.size() >= count ? keys : Span<KdSortKey>();
   if (count > 0) {
     for (size_t k = 0; k < count; ++k) order_[k] = static_cast<uint32_t>(k);
-    Box root;
-    root.reset(positions_[0]);
-    for (size_t k = 1; k < count; ++k) root.grow(positions_[k]);
-    build_recursive(0, 0, count, root);
+    build_recursive(0, 0, count, box_of(0, count));
   }
   keys_ = Span<KdSortKey>();
+}
+
+// The box of positions_[order_[k]], k in [lo, hi), hi > lo: the first point,
+// then each other one in turn (kept in locals: registers, not a store and a
+// load per point).
+KdTree::Box KdTree::box_of(size_t lo, size_t hi) const {
+  Vec3f low = positions_[order_[lo]];
+  Vec3f high = low;
+  for (size_t k = lo + 1; k < hi; ++k) {
+    low = low.cwiseMin(positions_[order_[k]]);
+    high = high.cwiseMax(positions_[order_[k]]);
+  }
+  return Box{low, high};
+}
+
+// The same box while keys_[lo, hi) are copied back into order_.
+KdTree::Box KdTree::copy_back_box(size_t lo, size_t hi) {
+  uint32_t index = keys_[lo].index;
+  order_[lo] = index;
+  Vec3f low = positions_[index];
+  Vec3f high = low;
+  for (size_t k = lo + 1; k < hi; ++k) {
+    index = keys_[k].index;
+    order_[k] = index;
+    low = low.cwiseMin(positions_[index]);
+    high = high.cwiseMax(positions_[index]);
+  }
+  return Box{low, high};
 }
 
 // Node k's box is made by its parent (the root's by build), from its points
@@ -67,10 +92,8 @@ void KdTree::build_recursive(size_t node, size_t lo, size_t hi, const Box& box) 
                        const float pb = positions_[b][axis];
                        return pa < pb || (pa == pb && a < b);  // total order: deterministic
                      });
-    left.reset(positions_[order_[lo]]);
-    for (size_t k = lo + 1; k < mid; ++k) left.grow(positions_[order_[k]]);
-    right.reset(positions_[order_[mid]]);
-    for (size_t k = mid + 1; k < hi; ++k) right.grow(positions_[order_[k]]);
+    left = box_of(lo, mid);
+    right = box_of(mid, hi);
   } else {
     // The same comparisons on copies of the coordinates: nth_element moves
     // the keys exactly as it would move the indices, so the order is the same.
@@ -80,18 +103,8 @@ void KdTree::build_recursive(size_t node, size_t lo, size_t hi, const Box& box) 
                        return a.value < b.value || (a.value == b.value && a.index < b.index);
                      });
     // Back into order_, making the children's boxes on the way.
-    order_[lo] = keys_[lo].index;
-    left.reset(positions_[order_[lo]]);
-    for (size_t k = lo + 1; k < mid; ++k) {
-      order_[k] = keys_[k].index;
-      left.grow(positions_[order_[k]]);
-    }
-    order_[mid] = keys_[mid].index;
-    right.reset(positions_[order_[mid]]);
-    for (size_t k = mid + 1; k < hi; ++k) {
-      order_[k] = keys_[k].index;
-      right.grow(positions_[order_[k]]);
-    }
+    left = copy_back_box(lo, mid);
+    right = copy_back_box(mid, hi);
   }
   n.axis = static_cast<uint8_t>(axis);
   build_recursive(2 * node + 1, lo, mid, left);

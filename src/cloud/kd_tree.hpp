@@ -139,12 +139,9 @@ class KdTree {
   struct Box {
     Vec3f low;
     Vec3f high;
-    void reset(const Vec3f& p) { low = high = p; }
-    void grow(const Vec3f& p) {
-      low = low.cwiseMin(p);
-      high = high.cwiseMax(p);
-    }
   };
+  Box box_of(size_t lo, size_t hi) const;
+  Box copy_back_box(size_t lo, size_t hi);
   void build_recursive(size_t node, size_t lo, size_t hi, const Box& box);
   // The smallest (squared distance, index) below bound2, or none (best's
   // distance is then bound2).
