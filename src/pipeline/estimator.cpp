@@ -16,6 +16,7 @@
 #include "segment/mask_state.hpp"
 #include "segment/projected_fill.hpp"
 #include "segment/vacated_growth.hpp"
+#include "track/person_proxy.hpp"
 
 namespace artseg::pipeline {
 namespace {
@@ -207,6 +208,18 @@ void Estimator::build_cloud(const cloud::DepthView& depth, const cloud::MaskView
   push_timing_.push_cloud_ms += elapsed_ms(clock_, cloud_start);
 }
 
+cloud::MaskView Estimator::person_proxy_of(const cloud::DepthView& depth, const track::HandObservation& hand) {
+  const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
+  cloud::label_pixels(depth, background, cloud::MaskView{}, depth_table_, settings_.cloud.labels, pixel_scratch_,
+                      labels_);
+  const track::PersonProxyInput input{depth, background,
+                                      Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), &rays_,
+                                      &depth_table_};
+  // The cloud's samples are free until build_cloud: the growth's queue.
+  track::person_proxy(input, hand, settings_.person_proxy, voxels_.samples, person_scratch_);
+  return cloud::MaskView{person_scratch_.data(), camera_.width, camera_.height, static_cast<size_t>(camera_.width)};
+}
+
 void Estimator::add_record(const FrameRecord& record) {
   if (record.frame_index % record_stride_ != 0) return;
   if (record_count_ == records_.size()) {
@@ -264,10 +277,17 @@ artseg_status Estimator::push_frame(const uint16_t* depth, size_t stride_px, con
     }
     const int slot_index = policy_.place(hand_frames_++);
     Slot& slot = slots_[static_cast<size_t>(slot_index)];
-    store_frame(slot, depth, stride_px, person_mask, mask_stride);
+    cloud::MaskView frame_person = person;
+    if (person_mask == nullptr && settings_.person_proxy.enabled) {
+      // No mask: the proxy stands in for it (labels, cloud, the stored frame).
+      frame_person = person_proxy_of(view, hand);
+      store_frame(slot, depth, stride_px, frame_person.values, frame_person.stride);
+    } else {
+      store_frame(slot, depth, stride_px, person_mask, mask_stride);
+    }
     slot.frame_index = frame_index;
     slot.hand = hand;
-    build_cloud(view, person, &hand_m, slot.cloud);
+    build_cloud(view, frame_person, &hand_m, slot.cloud);
     slot.query_count = cloud::select_queries(slot.cloud, settings_.query_voxel_m, voxels_, slot.queries);
   }
   push_timing_.push_total_ms += elapsed_ms(clock_, start);

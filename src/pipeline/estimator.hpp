@@ -88,6 +88,9 @@ class Estimator {
   void unpack_person(const Slot& slot, Span<uint8_t> out) const;
   void build_cloud(const cloud::DepthView& depth, const cloud::MaskView& person, const cloud::Vec3f* roi_centre,
                    cloud::FrameCloud& out);
+  // The person proxy of a frame pushed without a mask, in person_scratch_
+  // (valid until the next push or mask call).
+  cloud::MaskView person_proxy_of(const cloud::DepthView& depth, const track::HandObservation& hand);
   void add_record(const FrameRecord& record);
   const FrameRecord* find_record(int64_t frame_index) const;
   artseg_status run_pipeline(artseg_result_t& result);

@@ -16,6 +16,7 @@
 #include "segment/surface_growth.hpp"
 #include "segment/vacated_growth.hpp"
 #include "track/hand_track.hpp"
+#include "track/person_proxy.hpp"
 
 namespace artseg::pipeline {
 
@@ -23,6 +24,7 @@ struct EstimatorSettings {
   artseg_config_t config{};  // the validated source of everything below
   cloud::CloudSettings cloud;
   track::HandTrackSettings hand;
+  track::PersonProxySettings person_proxy;  // a frame pushed without a person mask gets this one
   align::IcpSchedule icp;
   segment::CandidateSettings candidates_first;  // tau of the first pass
   segment::CandidateSettings candidates;        // tau of the later passes

@@ -1,1 +1,1 @@
-target_sources(artseg_objects PRIVATE hand_gate.cpp hand_track.cpp)
+target_sources(artseg_objects PRIVATE hand_gate.cpp hand_track.cpp person_proxy.cpp)

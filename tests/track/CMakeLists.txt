@@ -1,1 +1,1 @@
-artseg_add_test(test_track test_hand_gate.cpp test_hand_track.cpp)
+artseg_add_test(test_track test_hand_gate.cpp test_hand_track.cpp test_person_proxy.cpp)
