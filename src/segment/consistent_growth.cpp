@@ -137,6 +137,8 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
 
   const auto tolerance = static_cast<float>(
       std::max(clusters.tolerance_m, clusters.tolerance_voxels * static_cast<double>(reference.voxel_m)));
+  const float tolerance2 = tolerance * tolerance;
+  const float reach = std::max(tolerance, static_cast<float>(settings.gap_m));
   size_t head = 0, tail = 0;
   for (size_t k = 0; k < n; ++k) {
     scratch.cluster_of[k] = flags[k] != 0 ? kTaken : kUnknown;
@@ -146,14 +148,18 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
   size_t added = 0;
   while (head < tail) {
     const uint32_t from = scratch.queue[head++];
-    reference.tree.radius_search(reference.positions_m[from], tolerance, [&](uint32_t other, float) {
+    reference.tree.radius_search(reference.positions_m[from], reach, [&](uint32_t other, float distance2_m2) {
       int32_t& state = scratch.cluster_of[other];
       if (state == kTaken || state == kRejected) return;
+      const bool connected = distance2_m2 <= tolerance2;
+      // Across a gap only a point the frames judged (an armrest on posts too
+      // thin to join it to the seat), never one at the axis.
+      if (!connected && state == kNearAxis) return;
       if (state == kUnknown) state = decide(other);
       // A point at the axis, which no frame could judge, continues the surface
       // of the part point that reached it (the middle of a seat).
       const bool take = state == kConsistent ||
-                        (state == kNearAxis &&
+                        (connected && state == kNearAxis &&
                          reference.normals[other].dot(reference.normals[from]) >= agree);
       if (!take) return;
       state = kTaken;

@@ -68,6 +68,11 @@ struct ConsistentGrowSettings {
   // rest and handle 18 cm or more; doors, lids, fridge and ovens 5-10% of their
   // points within 5 cm).
   double hinge_radius_m = 0.05;
+  // A point the frames judge consistent is taken across a gap up to this wide
+  // from the part (beyond the clustering tolerance): a chair's armrests sit on
+  // posts 3 cm thick that the 1.5 cm voxels do not join to the seat, 8 cm from
+  // the back rest. 0 (or below the tolerance): connected points only.
+  double gap_m = 0.10;
   double hinged_min_fraction = 0.01;
 };
 

@@ -229,7 +229,51 @@ TurningScene swivel_chair(const Vec3& eye, const Vec3& target = Vec3(0, 0, 0.45)
   return s;
 }
 
+// The chair with an armrest: a bar 8 cm above the seat's top and 7 cm in
+// front of the back rest, joined to neither (the posts the 1.5 cm voxels miss).
+constexpr int kArmrest = 4;
+
+TurningScene chair_with_armrest(const Vec3& eye) {
+  TurningScene s;
+  s.primitives = {
+      {Primitive::kBox, Vec3(-3, -3, -0.01), Vec3(3, 3, 0.0), false},
+      {Primitive::kCylinder, Vec3(0.05, 0, 0.0), Vec3(0.05, 0, 0.40), false},
+      {Primitive::kCylinder, Vec3(0.25, 0, 0.40), Vec3(0.25, 0, 0.48), true},
+      {Primitive::kBox, Vec3(-0.2, 0.17, 0.48), Vec3(0.2, 0.22, 0.9), true},
+      {Primitive::kBox, Vec3(0.16, -0.15, 0.56), Vec3(0.22, 0.10, 0.59), true},
+  };
+  s.look(eye, Vec3(0, 0, 0.45));
+  s.render();
+  return s;
+}
+
 }  // namespace
+
+TEST_CASE("growth consistent with the motion: across a gap to an armrest, not to the floor") {
+  const TurningScene chair = chair_with_armrest(Vec3(0.6, -1.8, 1.5));
+  const std::vector<uint8_t> seeds = chair.seeds(kBackRest);
+  REQUIRE(chair.count(seeds, kBackRest).second > 100);
+  REQUIRE(chair.count(seeds, kArmrest).first > 100);
+  // Connected points only: the seat, not the armrest.
+  ConsistentGrowSettings connected;
+  connected.gap_m = 0.0;
+  std::vector<uint8_t> flags = seeds;
+  chair.grow(flags, connected);
+  CAPTURE(chair.count(flags, kArmrest).first, chair.count(flags, kSeat).first);
+  CHECK(chair.count(flags, kSeat).second >= (chair.count(flags, kSeat).first * 9) / 10);
+  CHECK(chair.count(flags, kArmrest).second == 0);
+  // Across the gap: the armrest's points, which the frames judge, too (most
+  // of them: its top and front; 212 of 278, the rest on its narrow sides and
+  // outline, where the normals from the depth image are off); still not the
+  // column or the floor (40 cm under the seat).
+  flags = seeds;
+  chair.grow(flags);
+  CAPTURE(chair.count(flags, kArmrest).second);
+  CHECK(chair.count(flags, kArmrest).second >= (chair.count(flags, kArmrest).first * 2) / 3);
+  CHECK(chair.count(flags, kSeat).second >= (chair.count(flags, kSeat).first * 9) / 10);
+  CHECK(chair.count(flags, kColumn).second == 0);
+  CHECK(chair.count(flags, kFloor).second == 0);
+}
 
 TEST_CASE("growth consistent with the motion: a turning seat, not its column or the floor") {
   // From above and in front: the seat's top and front rim are seen, the back rest behind them.
