@@ -13,7 +13,9 @@
 // through where it should be. Only frames that moved the point at least
 // min_shift_m judge (a point near the axis lands on itself whatever it is);
 // one that no frame moved that far (the middle of the seat) is taken from a
-// part neighbour whose normal agrees with its own.
+// part neighbour whose normal agrees with its own. A point the frames judge
+// is taken across a gap too, up to gap_m from the part (a chair's armrests);
+// one at the axis only from a connected neighbour.
 //
 // Where it stops: the static scene that is not a surface of revolution about
 // the axis (a chair's legs, a door's frame and wall) moves off itself and is
@@ -68,12 +70,16 @@ struct ConsistentGrowSettings {
   // rest and handle 18 cm or more; doors, lids, fridge and ovens 5-10% of their
   // points within 5 cm).
   double hinge_radius_m = 0.05;
+  double hinged_min_fraction = 0.01;
   // A point the frames judge consistent is taken across a gap up to this wide
   // from the part (beyond the clustering tolerance): a chair's armrests sit on
   // posts 3 cm thick that the 1.5 cm voxels do not join to the seat, 8 cm from
-  // the back rest. 0 (or below the tolerance): connected points only.
+  // the back rest. 0 (or below the tolerance): connected points only. The
+  // catalog (take0 / take1000): swivel_chair_above 0.851 / 0.848 -> 0.919 /
+  // 0.919, swivel_chair_kinect 0.789 / 0.790 -> 0.797 / 0.817,
+  // oven_door_oblique 0.329 / 0.264 -> 0.326 / 0.262 (its axis, 7-12 cm off,
+  // fails the hinged test), the other scenes unchanged (hinged: not grown).
   double gap_m = 0.10;
-  double hinged_min_fraction = 0.01;
 };
 
 // Adds to `flags` (1 = part) the reference points (frames[0]) connected to
