@@ -30,7 +30,11 @@ inline double dot3(const double* x, const double* y) { return x[0] * y[0] + x[1]
 // The upper triangle of J^T W J and J^T W r over the pairs, for the first
 // kUsed Jacobian columns (the others are zero): the arithmetic of the general
 // loop, operation for operation, with the column count known to the compiler.
-template <int kUsed>
+// kConstant: A1 = A2 = A3 = 0 (a prismatic joint: y = p + m t, whose
+// Jacobian does not depend on p), so every pair's J is A0 and is not formed
+// (A0 + d_x 0 + d_y 0 + d_z 0 has A0's bits; a -0 entry may become +0, which
+// leaves every product sum the same).
+template <int kUsed, bool kConstant>
 void accumulate_pairs(const GroupTerms& group, Span<const Correspondence> pairs, const solve::RobustLoss& loss,
                       solve::Linearization& lin, Mat66& hessian, Vec6& gradient) {
   using MatJ = Eigen::Matrix<double, 3, kUsed>;
@@ -43,7 +47,9 @@ void accumulate_pairs(const GroupTerms& group, Span<const Correspondence> pairs,
   double g[kSize] = {};
   for (const Correspondence& c : pairs) {
     const Vec3 d = c.p_a_m.cast<double>() - group.p0;
-    const MatJ j = a0 + d.x() * a1 + d.y() * a2 + d.z() * a3;
+    MatJ j_at_p;
+    if constexpr (!kConstant) j_at_p = a0 + d.x() * a1 + d.y() * a2 + d.z() * a3;
+    const MatJ& j = kConstant ? a0 : j_at_p;
     const Vec3 r = group.moved0 + group.rotation * d - c.q_b_m.cast<double>();
     const double weight = static_cast<double>(c.weight);
     if (c.normal_b.squaredNorm() > 0.5f) {
@@ -158,12 +164,23 @@ void AlignmentProblem::add_group(const Params& params, size_t begin, size_t end,
   Vec6 gradient = Vec6::Zero();
   const GroupTerms group{a, p0, moved0, rotation};
   const Span<const Correspondence> pairs(pairs_.data() + begin, end - begin);
-  switch (used) {
-    case 2: accumulate_pairs<2>(group, pairs, loss, lin, hessian, gradient); break;
-    case 3: accumulate_pairs<3>(group, pairs, loss, lin, hessian, gradient); break;
-    case 4: accumulate_pairs<4>(group, pairs, loss, lin, hessian, gradient); break;
-    case 5: accumulate_pairs<5>(group, pairs, loss, lin, hessian, gradient); break;
-    default: accumulate_pairs<6>(group, pairs, loss, lin, hessian, gradient); break;
+  const bool constant = (a[1].array() == 0.0).all() && (a[2].array() == 0.0).all() && (a[3].array() == 0.0).all();
+  if (constant) {
+    switch (used) {
+      case 2: accumulate_pairs<2, true>(group, pairs, loss, lin, hessian, gradient); break;
+      case 3: accumulate_pairs<3, true>(group, pairs, loss, lin, hessian, gradient); break;
+      case 4: accumulate_pairs<4, true>(group, pairs, loss, lin, hessian, gradient); break;
+      case 5: accumulate_pairs<5, true>(group, pairs, loss, lin, hessian, gradient); break;
+      default: accumulate_pairs<6, true>(group, pairs, loss, lin, hessian, gradient); break;
+    }
+  } else {
+    switch (used) {
+      case 2: accumulate_pairs<2, false>(group, pairs, loss, lin, hessian, gradient); break;
+      case 3: accumulate_pairs<3, false>(group, pairs, loss, lin, hessian, gradient); break;
+      case 4: accumulate_pairs<4, false>(group, pairs, loss, lin, hessian, gradient); break;
+      case 5: accumulate_pairs<5, false>(group, pairs, loss, lin, hessian, gradient); break;
+      default: accumulate_pairs<6, false>(group, pairs, loss, lin, hessian, gradient); break;
+    }
   }
   for (int u = 0; u < used; ++u) {
     for (int v = 0; v < u; ++v) hessian(u, v) = hessian(v, u);
