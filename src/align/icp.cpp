@@ -1,5 +1,6 @@
 #include "align/icp.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "align/alignment_problem.hpp"
@@ -14,7 +15,7 @@ double gate_at(const IcpSchedule& schedule, int iteration) {
 
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
                  double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
-                 bool* truncated) {
+                 bool* truncated, size_t query_stride) {
   size_t count = 0;
   const int frame_count = static_cast<int>(frames.size());
   for (int a = 1; a < frame_count; ++a) {
@@ -31,7 +32,7 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
       // A hint for the k-d search (the same nearest neighbour, found sooner):
       // the last pair's target (queries in a row lie near each other).
       int32_t hint = -1;
-      for (size_t slot = 0; slot < from.queries.size(); ++slot) {
+      for (size_t slot = 0; slot < from.queries.size(); slot += query_stride) {
         const uint32_t index = from.queries[slot];
         const Eigen::Vector3f& p = from.cloud->positions_m[index];
         const Eigen::Vector3f moved = rotation * p + translation;
@@ -81,7 +82,8 @@ void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, 
     bool truncated = false;
     const size_t count = associate(frames, estimate, all_pairs, gate_at(schedule, iteration),
                                    static_cast<float>(schedule.hand_weight_c_m),
-                                   schedule.point_to_plane, pair_buffer, &truncated);
+                                   schedule.point_to_plane, pair_buffer, &truncated,
+                                   all_pairs ? static_cast<size_t>(std::max(schedule.all_pairs_query_stride, 1)) : 1);
     report.pairs_truncated = report.pairs_truncated || truncated;
     report.pair_count = count;
     ++report.outer_iterations;

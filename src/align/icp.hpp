@@ -32,6 +32,14 @@ struct IcpSchedule {
   int lm_iterations = 10;        // LM iterations per outer iteration
   double lm_cost_tolerance = 1e-9;  // an LM run ends once a step lowers the cost by at most this fraction
   bool point_to_plane = false;   // the paper's point-to-point by default (see correspondence.hpp)
+  // The all-pairs iterations pair every k-th query of a frame only (each
+  // frame then has 14 targets instead of about 3; 1 = every query). Measured
+  // at 2 (session 8, both takes of the catalog): direction median 0.68 -> 0.59
+  // / 0.42 -> 0.31 deg and oven_door_oblique's axis 7.5 -> 1.2 / 11.6 -> 2.5 cm,
+  // but sliding_door's state 0.96 -> 3.07 cm (take0), drawer_axial 4.0 -> 4.9 /
+  // 2.1 -> 3.5 deg and the prismatic state median 0.16 -> 0.25 cm (take1000):
+  // not taken.
+  int all_pairs_query_stride = 1;
 };
 
 struct IcpReport {
@@ -59,10 +67,11 @@ double gate_at(const IcpSchedule& schedule, int iteration);
 // Pairs every query of frames 1..N with its nearest neighbour in the target
 // frames (the reference and adjacent frames, or all frames) within gate_m.
 // Returns the number written to out; *truncated is set when out filled up.
-// With point_to_plane, pairs whose target has a normal use it.
+// With point_to_plane, pairs whose target has a normal use it. Only every
+// query_stride-th query of a frame is paired.
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
                  double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
-                 bool* truncated);
+                 bool* truncated, size_t query_stride = 1);
 
 // Runs the schedule from the estimate in place. pair_buffer bounds the pairs.
 IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,

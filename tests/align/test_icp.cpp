@@ -172,6 +172,44 @@ TEST_CASE("association pairs local frames first, all frames later, within the ga
   CHECK(truncated);
 }
 
+TEST_CASE("association with a query stride pairs only every k-th query, as the full pass pairs it") {
+  const Scene scene = drawer_scene();
+  const Joint truth = Joint::prismatic(Vec3(0.1, 0.0, -1.0));
+  const std::vector<double> states = {0.0, 0.05, 0.1, 0.15, 0.2};
+  Frames frames = make_frames(scene, truth, states);
+  const Span<const AlignFrame> views(frames.views.data(), frames.views.size());
+  const JointEstimate exact = start_from(truth, states);
+  std::vector<Correspondence> every(100000);
+  std::vector<Correspondence> strided(100000);
+  bool truncated = false;
+  const size_t full = associate(views, exact, true, 0.05, 0.2f, false, Span<Correspondence>(every.data(), every.size()),
+                                &truncated, 1);
+  const size_t part = associate(views, exact, true, 0.05, 0.2f, false,
+                                Span<Correspondence>(strided.data(), strided.size()), &truncated, 3);
+  CHECK_FALSE(truncated);
+  REQUIRE(part > 0);
+  CHECK(part < full);
+  // The same as a full pass over frames that keep only queries 0, 3, 6, ...
+  std::vector<std::vector<uint32_t>> kept(frames.views.size());
+  std::vector<AlignFrame> thinned = frames.views;
+  for (size_t f = 0; f < thinned.size(); ++f) {
+    for (size_t slot = 0; slot < thinned[f].queries.size(); slot += 3) kept[f].push_back(thinned[f].queries[slot]);
+    thinned[f].queries = Span<const uint32_t>(kept[f].data(), kept[f].size());
+  }
+  std::vector<Correspondence> expected(100000);
+  const size_t expected_count = associate(Span<const AlignFrame>(thinned.data(), thinned.size()), exact, true, 0.05,
+                                          0.2f, false, Span<Correspondence>(expected.data(), expected.size()),
+                                          &truncated, 1);
+  REQUIRE(expected_count == part);
+  for (size_t i = 0; i < part; ++i) {
+    CHECK(strided[i].frame_a == expected[i].frame_a);
+    CHECK(strided[i].frame_b == expected[i].frame_b);
+    CHECK(strided[i].p_a_m == expected[i].p_a_m);
+    CHECK(strided[i].q_b_m == expected[i].q_b_m);
+    CHECK(strided[i].weight == expected[i].weight);
+  }
+}
+
 TEST_CASE("ICP recovers a prismatic joint from a perturbed start, also along the optical axis") {
   const Scene scene = drawer_scene();
   for (const Vec3& direction : {Vec3(0.0, 0.0, -1.0), Vec3(0.3, 0.1, -1.0)}) {
