@@ -1,10 +1,27 @@
 #include "align/icp.hpp"
 
+#include <cmath>
 #include <cstdlib>
 
 #include "align/alignment_problem.hpp"
 
 namespace artseg::align {
+namespace {
+
+// True when p (in frame `to`'s coordinates) lies behind the surface the frame
+// measured at p's pixel by more than margin_m; false outside the image or
+// where the pixel has no depth (nothing says it was hidden).
+bool hidden_in(const AlignFrame& to, const Eigen::Vector3f& p, float margin_m) {
+  if (to.camera == nullptr || to.depth.counts == nullptr || !(p.z() > 0.0f)) return false;
+  const Vec2 px = to.camera->project(p.cast<double>());
+  const double u = std::floor(px.x() + 0.5), v = std::floor(px.y() + 0.5);
+  if (!(u >= 0.0 && v >= 0.0 && u < to.depth.width && v < to.depth.height)) return false;
+  const uint16_t counts = to.depth.at(static_cast<int>(u), static_cast<int>(v));
+  if (counts == 0) return false;
+  return static_cast<float>(counts * to.depth.unit_m) < p.z() - margin_m;
+}
+
+}  // namespace
 
 double gate_at(const IcpSchedule& schedule, int iteration) {
   if (schedule.outer_iterations <= 1) return schedule.gate_end_m;
@@ -14,7 +31,8 @@ double gate_at(const IcpSchedule& schedule, int iteration) {
 
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
                  double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
-                 bool* truncated) {
+                 bool* truncated, const JointEstimate* visibility_estimate, double hidden_margin_m) {
+  const auto margin = static_cast<float>(hidden_margin_m);
   size_t count = 0;
   const int frame_count = static_cast<int>(frames.size());
   for (int a = 1; a < frame_count; ++a) {
@@ -28,12 +46,17 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
       const geometry::RigidMotion motion = estimate.motion_b_from_a(a, b);
       const Eigen::Matrix3f rotation = motion.rotation.cast<float>();
       const Eigen::Vector3f translation = motion.translation.cast<float>();
+      const bool check = visibility_estimate != nullptr && to.camera != nullptr && to.depth.counts != nullptr;
+      const geometry::RigidMotion seen = check ? visibility_estimate->motion_b_from_a(a, b) : motion;
+      const Eigen::Matrix3f seen_rotation = seen.rotation.cast<float>();
+      const Eigen::Vector3f seen_translation = seen.translation.cast<float>();
       // A hint for the k-d search (the same nearest neighbour, found sooner):
       // the last pair's target (queries in a row lie near each other).
       int32_t hint = -1;
       for (size_t slot = 0; slot < from.queries.size(); ++slot) {
         const uint32_t index = from.queries[slot];
         const Eigen::Vector3f& p = from.cloud->positions_m[index];
+        if (check && hidden_in(to, seen_rotation * p + seen_translation, margin)) continue;
         const Eigen::Vector3f moved = rotation * p + translation;
         const cloud::Neighbor nn = to.cloud->tree.nearest(moved, static_cast<float>(gate_m), hint);
         if (!nn.found()) continue;
@@ -62,12 +85,14 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
 IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
                        const IcpSchedule& schedule, Span<Correspondence> pair_buffer) {
   IcpReport report;
-  continue_alignment(frames, estimate, schedule, pair_buffer, 0, schedule.outer_iterations, report);
+  const JointEstimate start = estimate;
+  continue_alignment(frames, estimate, schedule, pair_buffer, 0, schedule.outer_iterations, report, &start);
   return report;
 }
 
 void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, const IcpSchedule& schedule,
-                        Span<Correspondence> pair_buffer, int first, int end, IcpReport& report) {
+                        Span<Correspondence> pair_buffer, int first, int end, IcpReport& report,
+                        const JointEstimate* visibility_estimate) {
   const solve::RobustLoss losses[2] = {solve::RobustLoss::cauchy(schedule.loss_scale_m),
                                        solve::RobustLoss::cauchy(schedule.loss_scale_m)};
   solve::LmOptions options;
@@ -81,7 +106,8 @@ void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, 
     bool truncated = false;
     const size_t count = associate(frames, estimate, all_pairs, gate_at(schedule, iteration),
                                    static_cast<float>(schedule.hand_weight_c_m),
-                                   schedule.point_to_plane, pair_buffer, &truncated);
+                                   schedule.point_to_plane, pair_buffer, &truncated, visibility_estimate,
+                                   schedule.hidden_margin_m);
     report.pairs_truncated = report.pairs_truncated || truncated;
     report.pair_count = count;
     ++report.outer_iterations;

@@ -8,6 +8,8 @@
 #include "align/correspondence.hpp"
 #include "align/joint_estimate.hpp"
 #include "cloud/frame_cloud.hpp"
+#include "cloud/image_view.hpp"
+#include "geometry/camera.hpp"
 #include "solve/levenberg_marquardt.hpp"
 #include "util/span.hpp"
 
@@ -20,6 +22,11 @@ struct AlignFrame {
   Span<const uint32_t> queries;              // indices into cloud->positions_m
   bool hand_detected = false;
   Eigen::Vector3f hand_m = Eigen::Vector3f::Zero();  // h_i, this frame's coordinates
+  // What this frame measured, for the visibility check of the pairs made with
+  // it as target (see IcpSchedule::hidden_margin_m); camera == nullptr or
+  // depth.counts == nullptr: no check.
+  const geometry::PinholeCamera* camera = nullptr;
+  cloud::DepthView depth;
 };
 
 struct IcpSchedule {
@@ -32,6 +39,18 @@ struct IcpSchedule {
   int lm_iterations = 10;        // LM iterations per outer iteration
   double lm_cost_tolerance = 1e-9;  // an LM run ends once a step lowers the cost by at most this fraction
   bool point_to_plane = false;   // the paper's point-to-point by default (see correspondence.hpp)
+  // Visibility of the pairs (a deviation from the paper): a query moved into a
+  // target frame that measured depth pairs only where it is not hidden there,
+  // behind the surface measured at its pixel by more than this. A hidden point
+  // has no counterpart in that frame (the sides of a pulled drawer moved back
+  // inside the cabinet, static points moved with the part behind the surface
+  // that was in front of them); its nearest neighbour lies on the surface in
+  // front, and those pairs tilt a drawer's direction by 10-40 degrees in the
+  // local iterations. The check is made under a fixed estimate (the one the
+  // alignment started from, the hand track's), not the one being solved: under
+  // the solved one, pushing points behind a surface would drop their pairs, a
+  // way out of the cost (measured: every state of a drawer drifted by +0.35 m).
+  double hidden_margin_m = 0.03;
 };
 
 struct IcpReport {
@@ -59,19 +78,25 @@ double gate_at(const IcpSchedule& schedule, int iteration);
 // Pairs every query of frames 1..N with its nearest neighbour in the target
 // frames (the reference and adjacent frames, or all frames) within gate_m.
 // Returns the number written to out; *truncated is set when out filled up.
-// With point_to_plane, pairs whose target has a normal use it.
+// With point_to_plane, pairs whose target has a normal use it. With a
+// visibility estimate, a query that this estimate moves behind the target
+// frame's measured surface by more than hidden_margin_m makes no pair there.
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
                  double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
-                 bool* truncated);
+                 bool* truncated, const JointEstimate* visibility_estimate = nullptr,
+                 double hidden_margin_m = 0.0);
 
 // Runs the schedule from the estimate in place. pair_buffer bounds the pairs.
+// The visibility of the pairs is judged under the estimate it starts from.
 IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
                        const IcpSchedule& schedule, Span<Correspondence> pair_buffer);
 
 // Runs outer iterations [first, end) of the schedule, continuing `report`
-// (nothing once it ran out of pairs). Running [0, k) then [k, n) gives what
-// align_frames gives for n iterations.
+// (nothing once it ran out of pairs), the visibility of the pairs judged under
+// visibility_estimate (nullptr: no check). Running [0, k) then [k, n) gives
+// what align_frames gives for n iterations, given the estimate it started from.
 void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, const IcpSchedule& schedule,
-                        Span<Correspondence> pair_buffer, int first, int end, IcpReport& report);
+                        Span<Correspondence> pair_buffer, int first, int end, IcpReport& report,
+                        const JointEstimate* visibility_estimate);
 
 }  // namespace artseg::align

@@ -371,12 +371,16 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   std::array<align::AlignFrame, align::kMaxAlignFrames> frames{};
   std::array<const cloud::FrameCloud*, align::kMaxAlignFrames> clouds{};
   frames[0].cloud = &background_cloud_;
+  frames[0].camera = &camera_;
+  frames[0].depth = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
   clouds[0] = &background_cloud_;
   const int frame_count = used_count + 1;
   for (int f = 1; f < frame_count; ++f) {
     const Slot& slot = slots_[static_cast<size_t>(used[static_cast<size_t>(f - 1)])];
     align::AlignFrame& frame = frames[static_cast<size_t>(f)];
     frame.cloud = &slot.cloud;
+    frame.camera = &camera_;
+    frame.depth = view_of(slot.depth.data(), static_cast<size_t>(camera_.width));
     frame.queries = Span<const uint32_t>(slot.queries.data(), slot.query_count);
     frame.hand_detected = slot.hand.detected;
     frame.hand_m = slot.hand.centroid_m.cast<float>();
@@ -404,6 +408,10 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   stage_start = clock_.now();
   const Span<const align::AlignFrame> frame_span(frames.data(), static_cast<size_t>(frame_count));
   align::JointEstimate joint = initial_estimate(track.joint, fit_states_.data());
+  // The pairs' visibility is judged under the hand track's joint (see IcpSchedule).
+  const align::JointEstimate hand_joint = joint;
+  align::JointEstimate other_start;
+  const align::JointEstimate* pairs_seen_under = &hand_joint;
   // An ambiguous type is decided once both joints are through the schedule's
   // local iterations (pairs with the reference and adjacent frames); only the
   // winner goes on to the all-pairs iterations, which cost the most.
@@ -411,7 +419,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   const int decide_at =
       settings_.icp.local_iterations > 0 ? std::min(settings_.icp.local_iterations, outer) : outer;
   align::IcpReport report;
-  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, 0, decide_at, report);
+  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, 0, decide_at, report, &hand_joint);
   result.type_confidence = track.type_confidence;
   geometry::Joint other;
   if (track.type_confidence <= settings_.type_depth_check_max_confidence &&
@@ -419,8 +427,10 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     // fit_states_ is free scratch now: reuse it for the other joint's states.
     fit::initial_states(fit_points_.data(), n_hand, other, fit_states_.data());
     align::JointEstimate other_joint = initial_estimate(other, fit_states_.data());
+    other_start = other_joint;
     align::IcpReport other_report;
-    align::continue_alignment(frame_span, other_joint, settings_.icp, pairs_, 0, decide_at, other_report);
+    align::continue_alignment(frame_span, other_joint, settings_.icp, pairs_, 0, decide_at, other_report,
+                              &other_start);
     const auto mean_cost = [](const align::IcpReport& r) {
       return r.pair_count > 0 ? r.final_cost / static_cast<double>(r.pair_count) : 1e300;
     };
@@ -444,10 +454,11 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     if (revolute_wins == other_is_revolute) {
       joint = other_joint;
       report = other_report;
+      pairs_seen_under = &other_start;
       result.type_confidence = 0.5 + 0.5 * (1.0 - track.type_confidence);  // overruled
     }
   }
-  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, decide_at, outer, report);
+  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, decide_at, outer, report, pairs_seen_under);
   result.iterations += static_cast<uint32_t>(report.lm_iterations);
   result.timing.alignment_ms = elapsed_ms(clock_, stage_start);
   if (report.pair_count == 0) return ARTSEG_ERR_NOT_CONVERGED;

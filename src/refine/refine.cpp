@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 namespace artseg::refine {
 namespace {
 
@@ -94,6 +96,51 @@ size_t geometric_pairs(Span<const cloud::FrameCloud* const> frames, Span<const u
 
 }  // namespace
 
+size_t weak_direction_pairs(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
+                            const align::JointEstimate& estimate, double min_information, double weight,
+                            Span<align::Correspondence> out) {
+  if (estimate.joint.type != geometry::JointType::kPrismatic || weight <= 0.0) return 0;
+  const Eigen::Vector3d d = estimate.joint.direction.normalized();
+  // The information the segmented faces give on the direction across d: the
+  // mean outer product of their normals' components across d.
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  size_t n = 0;
+  for (size_t k = 0; k < reference.count; ++k) {
+    if (part_flags[k] == 0) continue;
+    const Eigen::Vector3d normal = reference.normals[k].cast<double>();
+    const Eigen::Vector3d across = normal - normal.dot(d) * d;
+    information += across * across.transpose();
+    centroid += reference.positions_m[k].cast<double>();
+    ++n;
+  }
+  if (n == 0) return 0;
+  information /= static_cast<double>(n);
+  centroid /= static_cast<double>(n);
+  const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - d * d.transpose();
+  // Its eigenvectors: d itself (eigenvalue 0, skipped) and two across it.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(projector * information * projector);
+  size_t count = 0;
+  for (int e = 0; e < 3; ++e) {
+    const Eigen::Vector3d axis = eigen.eigenvectors().col(e);
+    if (std::abs(axis.dot(d)) > 0.5 || eigen.eigenvalues()(e) >= min_information) continue;
+    // A weak axis: the motion along it is held at zero (residual s_f axis . d'
+    // for the direction d' being solved; zero at the estimate it started from).
+    for (int f = 1; f < estimate.frame_count; ++f) {
+      if (count == out.size()) return count;
+      align::Correspondence& c = out[count++];
+      c.p_a_m = centroid.cast<float>();
+      c.q_b_m = (centroid + estimate.states_m_or_rad[static_cast<size_t>(f)] * d).cast<float>();
+      c.normal_b = axis.cast<float>();
+      c.weight = static_cast<float>(weight);
+      c.frame_a = 0;
+      c.frame_b = static_cast<uint8_t>(f);
+      c.loss_group = 0;
+    }
+  }
+  return count;
+}
+
 size_t hand_pairs(Span<const FrameHand> hands, double lambda, Span<align::Correspondence> out) {
   int anchor = -1;
   for (size_t f = 1; f < hands.size(); ++f) {
@@ -139,8 +186,14 @@ align::IcpReport refine_joint(Span<const cloud::FrameCloud* const> frames, Span<
   gates.outer_iterations = settings.iterations;
   gates.gate_start_m = settings.gate_start_m;
   gates.gate_end_m = settings.gate_end_m;
-  // The hand pairs do not depend on the estimate: made once, at the front.
-  const size_t hand_count = hand_pairs(hands, settings.lambda, pair_buffer);
+  // The hand pairs and the held axes do not depend on the estimate: made once, at the front.
+  size_t hand_count = hand_pairs(hands, settings.lambda, pair_buffer);
+  if (settings.lambda <= 0.0) {  // without the hand term nothing else measures the weak axes
+    hand_count += weak_direction_pairs(*frames[0], part_flags, estimate, settings.weak_direction_information,
+                                       settings.weak_direction_weight,
+                                       Span<align::Correspondence>(pair_buffer.data() + hand_count,
+                                                                   pair_buffer.size() - hand_count));
+  }
   Span<align::Correspondence> geometric(pair_buffer.data() + hand_count, pair_buffer.size() - hand_count);
   for (int iteration = 0; iteration < settings.iterations; ++iteration) {
     bool truncated = false;

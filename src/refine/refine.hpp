@@ -36,6 +36,17 @@ struct RefineSettings {
   // than occlusion_m, its nearest neighbour.
   double facing_dot = -0.25;
   double occlusion_m = 0.03;
+  // Prismatic joints without the hand term (lambda = 0): the geometric pairs
+  // come from the reference's segmented faces alone, and a face measures the
+  // direction only across d along its normal. A drawer's front (normal along
+  // d) measures neither axis across d: noise and the edges' few pairs then
+  // turned directions the alignment had within 1 degree (it saw the drawer's
+  // sides) by 5-10 degrees. An axis across d on which the segmented points'
+  // mean squared normal component is below weak_direction_information is held
+  // (weak_direction_pairs); a sliding door's face still measures the axis
+  // along its normal.
+  double weak_direction_information = 0.1;
+  double weak_direction_weight = 1.0;  // per frame and held axis; a point's pair weighs 1/n
 };
 
 // The hand of one alignment frame (frame 0, the background, has none).
@@ -44,6 +55,16 @@ struct FrameHand {
   std::array<Eigen::Vector3f, track::kHandKeypoints> keypoints_m{};
   std::array<float, track::kHandKeypoints> confidence{};  // 0 = not valid
 };
+
+// For a prismatic estimate: the pairs (loss group 0) that hold the direction
+// on each axis across d that the segmented reference points (part_flags != 0)
+// measure weakly (mean squared normal component along it < min_information):
+// per frame f, a point-to-plane pair whose residual is s_f times the
+// direction's component along that axis, zero at the given estimate. Returns
+// how many were written (none for a revolute estimate or weight <= 0).
+size_t weak_direction_pairs(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
+                            const align::JointEstimate& estimate, double min_information, double weight,
+                            Span<align::Correspondence> out);
 
 // Appends the hand pairs (loss group 1) to out; returns how many.
 size_t hand_pairs(Span<const FrameHand> hands, double lambda, Span<align::Correspondence> out);

@@ -226,9 +226,9 @@ TEST_CASE("the schedule run in two parts gives what it gives in one, bit for bit
   for (int split : {0, 3, 7, 10}) {
     JointEstimate parts = start;
     IcpReport two;
-    continue_alignment(views, parts, IcpSchedule{}, pairs, 0, split, two);
+    continue_alignment(views, parts, IcpSchedule{}, pairs, 0, split, two, nullptr);
     CHECK(two.outer_iterations == split);
-    continue_alignment(views, parts, IcpSchedule{}, pairs, split, IcpSchedule{}.outer_iterations, two);
+    continue_alignment(views, parts, IcpSchedule{}, pairs, split, IcpSchedule{}.outer_iterations, two, nullptr);
     INFO("split after " << split);
     CHECK(two.outer_iterations == one.outer_iterations);
     CHECK(two.lm_iterations == one.lm_iterations);
@@ -242,7 +242,7 @@ TEST_CASE("the schedule run in two parts gives what it gives in one, bit for bit
   JointEstimate lost = start;
   IcpReport none;
   none.ran_out_of_pairs = true;
-  continue_alignment(views, lost, IcpSchedule{}, pairs, 3, 10, none);
+  continue_alignment(views, lost, IcpSchedule{}, pairs, 3, 10, none, nullptr);
   CHECK(none.outer_iterations == 0);
   CHECK(lost.joint.point == start.joint.point);
 }

@@ -105,3 +105,49 @@ TEST_CASE("the hand soft constraint fixes the direction of a flat, featureless d
   CHECK(with_hand < 0.5);
   CHECK(with_hand < without_hand);
 }
+
+TEST_CASE("a drawer front measures neither axis across its direction: both are held, a sliding face's normal is not") {
+  FlatDrawer scene;
+  std::vector<artseg::align::Correspondence> out(1000);
+  const Span<const uint8_t> flags(scene.flags.data(), scene.flags.size());
+  const JointEstimate pulled = scene.tilted_start(0.0);
+  const size_t n = weak_direction_pairs(scene.clouds[0].cloud, flags, pulled, 0.1, 1.0,
+                                        Span<artseg::align::Correspondence>(out.data(), out.size()));
+  CHECK(n == 2 * 5);  // two axes, frames 1..5
+  for (size_t k = 0; k < n; ++k) {
+    const Vec3 r = pulled.motion_b_from_a(0, out[k].frame_b).apply(out[k].p_a_m.cast<double>()) -
+                   out[k].q_b_m.cast<double>();
+    CHECK(std::abs(out[k].normal_b.cast<double>().dot(pulled.joint.direction)) < 1e-6);  // across d
+    CHECK(std::abs(out[k].normal_b.cast<double>().dot(r)) < 1e-6);  // zero at the estimate
+  }
+  // The same face sliding sideways (a sliding door): its normal measures the
+  // axis along it; only the other axis is held.
+  JointEstimate sliding = pulled;
+  sliding.joint = Joint::prismatic(Vec3(1.0, 0.0, 0.0));
+  const size_t m = weak_direction_pairs(scene.clouds[0].cloud, flags, sliding, 0.1, 1.0,
+                                        Span<artseg::align::Correspondence>(out.data(), out.size()));
+  CHECK(m == 5);
+  for (size_t k = 0; k < m; ++k) CHECK(std::abs(out[k].normal_b.z()) < 1e-6);
+  // A revolute estimate or no weight: nothing.
+  JointEstimate door = pulled;
+  door.joint = Joint::revolute(Vec3(0.0, 1.0, 0.0), Vec3(0.0, 0.0, 2.0));
+  CHECK(weak_direction_pairs(scene.clouds[0].cloud, flags, door, 0.1, 1.0,
+                             Span<artseg::align::Correspondence>(out.data(), out.size())) == 0);
+  CHECK(weak_direction_pairs(scene.clouds[0].cloud, flags, pulled, 0.1, 0.0,
+                             Span<artseg::align::Correspondence>(out.data(), out.size())) == 0);
+}
+
+TEST_CASE("without the hand term the refinement keeps the direction on the axes the front does not measure") {
+  FlatDrawer scene;
+  JointEstimate e = scene.tilted_start(3.0);
+  const Vec3 start = e.joint.direction;
+  RefineSettings settings;
+  settings.lambda = 0.0;
+  settings.point_to_plane = true;
+  std::vector<artseg::align::Correspondence> buffer(100000);
+  refine_joint(Span<const artseg::cloud::FrameCloud* const>(scene.views.data(), scene.views.size()),
+               Span<const uint8_t>(scene.flags.data(), scene.flags.size()),
+               Span<const FrameHand>(scene.hands.data(), scene.hands.size()), settings, e,
+               Span<artseg::align::Correspondence>(buffer.data(), buffer.size()));
+  CHECK(angle_deg(e.joint.direction, start) < 0.1);
+}
