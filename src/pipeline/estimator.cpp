@@ -431,7 +431,16 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   // The pairs' visibility is judged under the hand track's joint (see IcpSchedule).
   const align::JointEstimate hand_joint = joint;
   align::JointEstimate other_start;
-  const align::JointEstimate* pairs_seen_under = &hand_joint;
+  // The local iterations (and so the type decision) check the pairs of either
+  // joint; the all-pairs iterations only those of a prismatic one. Measured
+  // over four takes of the catalog: checked all through, a revolute joint's
+  // states ended 5-9 deg off on two takes (oven_door_above, lid_toybox);
+  // checked for a prismatic joint only, the type decision lost
+  // oven_door_above (no segmentation) on two takes.
+  const auto seen_under = [](const align::JointEstimate& start) {
+    return start.joint.type == geometry::JointType::kPrismatic ? &start : nullptr;
+  };
+  const align::JointEstimate* pairs_seen_under = seen_under(hand_joint);
   // An ambiguous type is decided once both joints are through the schedule's
   // local iterations (pairs with the reference and adjacent frames); only the
   // winner goes on to the all-pairs iterations, which cost the most.
@@ -474,7 +483,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     if (revolute_wins == other_is_revolute) {
       joint = other_joint;
       report = other_report;
-      pairs_seen_under = &other_start;
+      pairs_seen_under = seen_under(other_start);
       result.type_confidence = 0.5 + 0.5 * (1.0 - track.type_confidence);  // overruled
     }
   }
