@@ -56,17 +56,10 @@ AxisError estimate_axis(const artseg::test::MiniScene& scene, const std::vector<
 // facing, hiding and projective checks). 2.2 rad: see the known failure below.
 TEST_CASE("a thin door opened until it shows its back: the axis stays near its hinge") {
   const artseg::test::MiniScene scene = artseg::test::cabinet_door();
-  struct Case {
-    double opening_rad;
-    double max_point_error_m;
-  };
-  for (const Case c : {Case{1.8, 0.025}}) {
-    const AxisError e = estimate_axis(scene, artseg::test::eased_profile(c.opening_rad, 14));
-    INFO("opened " << c.opening_rad << " rad: direction error " << e.direction_deg << " deg, axis position error "
-                   << e.point_m << " m");
-    CHECK(e.direction_deg < 1.0);
-    CHECK(e.point_m < c.max_point_error_m);
-  }
+  const AxisError e = estimate_axis(scene, artseg::test::eased_profile(1.8, 14));
+  INFO("opened 1.8 rad: direction error " << e.direction_deg << " deg, axis position error " << e.point_m << " m");
+  CHECK(e.direction_deg < 1.0);
+  CHECK(e.point_m < 0.025);  // inside issue 4's worst case (3 cm), not its 1 cm median
 }
 
 // Known failure: issue 4's 1 cm is not met at every opening. Opened 2.0 rad the
