@@ -373,7 +373,7 @@ typedef struct artseg_result_t {
   double range[2];          /* smallest and largest state over the pushed frames */
   double residual_m;        /* RMS alignment residual of the final refinement */
   uint32_t iterations;      /* LM iterations over all stages */
-  double direction_uncertainty_deg; /* 1-sigma, from the final normal equations */
+  double direction_uncertainty_deg; /* 1-sigma, from the final normal equations; 0 if they leave it undetermined */
   double point_uncertainty_m;       /* 1-sigma (revolute) */
   uint32_t frames_used;             /* buffered frames in the alignment */
   int64_t frames_used_index[ARTSEG_MAX_FRAMES]; /* their push indices, increasing */

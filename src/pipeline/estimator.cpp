@@ -16,6 +16,7 @@
 #include "segment/mask_state.hpp"
 #include "segment/projected_fill.hpp"
 #include "segment/vacated_growth.hpp"
+#include "solve/marginal_covariance.hpp"
 #include "track/person_proxy.hpp"
 
 namespace artseg::pipeline {
@@ -50,19 +51,22 @@ bool alternative_joint(const fit::TrackFit& track, const Vec3* points, size_t n,
   return true;
 }
 
-// 1-sigma direction and point uncertainty from the final normal equations.
-void uncertainty(const solve::LmResult& lm, geometry::JointType type, int dim, artseg_result_t& r) {
+// 1-sigma direction and point uncertainty from the final normal equations
+// (the joint's tangent first: 2 direction angles, then a revolute joint's 2
+// point offsets; the states after them). 0 when they do not determine it.
+void uncertainty(const solve::LmResult& lm, geometry::JointType type, artseg_result_t& r) {
   r.direction_uncertainty_deg = 0.0;
   r.point_uncertainty_m = 0.0;
-  if (lm.residual_count <= dim || lm.normal_matrix.rows() != dim || dim < 2) return;
-  const double sigma2 = 2.0 * lm.final_cost / static_cast<double>(lm.residual_count - dim);
-  Eigen::FullPivLU<solve::ParamMatrix> lu(lm.normal_matrix);
-  if (!lu.isInvertible()) return;
-  const solve::ParamMatrix covariance = sigma2 * lu.inverse();
+  const bool revolute = type == geometry::JointType::kRevolute;
+  const int joint_dim = revolute ? 4 : 2;
+  solve::ParamMatrix covariance;
+  if (!solve::marginal_covariance(lm.normal_matrix, lm.final_cost, lm.residual_count, joint_dim, covariance)) {
+    return;
+  }
   const Eigen::Matrix2d direction_block = covariance.topLeftCorner<2, 2>();
   const double direction_var = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(direction_block).eigenvalues().maxCoeff();
   r.direction_uncertainty_deg = std::sqrt(std::max(0.0, direction_var)) * kRadToDeg;
-  if (type == geometry::JointType::kRevolute && dim >= 4) {
+  if (revolute) {
     const Eigen::Matrix2d point_block = covariance.block<2, 2>(2, 2);
     const double point_var = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(point_block).eigenvalues().maxCoeff();
     r.point_uncertainty_m = std::sqrt(std::max(0.0, point_var));
@@ -569,7 +573,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   result.residual_m = report.pair_count > 0
                           ? std::sqrt(2.0 * report.final_cost / static_cast<double>(report.pair_count))
                           : 0.0;
-  uncertainty(last_lm, j.type, static_cast<int>(last_lm.normal_matrix.rows()), result);
+  uncertainty(last_lm, j.type, result);
   result.frames_used = static_cast<uint32_t>(used_count);
   for (int f = 0; f < used_count; ++f) {
     result.frames_used_index[f] = slots_[static_cast<size_t>(used[static_cast<size_t>(f)])].frame_index;

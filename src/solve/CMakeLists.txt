@@ -1,1 +1,1 @@
-target_sources(artseg_objects PRIVATE termination.cpp)
+target_sources(artseg_objects PRIVATE marginal_covariance.cpp termination.cpp)
