@@ -212,8 +212,13 @@ TEST_CASE("estimate: result.json and masks/ follow artseg-result/1") {
   CHECK(high == max_state);
   CHECK(!j.at("frames_used").empty());
   CHECK(j.at("frames_used").size() <= 15);
-  CHECK(j.at("uncertainty").at("direction_deg").get<double>() >= 0.0);
-  CHECK(j.at("uncertainty").at("point_m").get<double>() >= 0.0);
+  // A solved lid: its axis is determined, so 1-sigma is positive and small.
+  const double direction_sigma_deg = j.at("uncertainty").at("direction_deg").get<double>();
+  const double point_sigma_m = j.at("uncertainty").at("point_m").get<double>();
+  CHECK(direction_sigma_deg > 0.0);
+  CHECK(direction_sigma_deg < 5.0);
+  CHECK(point_sigma_m > 0.0);
+  CHECK(point_sigma_m < 0.05);
   CHECK(j.at("timing_ms").at("total").get<double>() > 0.0);
   CHECK(fs::exists(run.out() + "/masks"));
 
