@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "align/alignment_problem.hpp"
+#include "cloud/point_pixel.hpp"
 
 namespace artseg::align {
 namespace {
@@ -12,13 +13,11 @@ namespace {
 // measured at p's pixel by more than margin_m; false outside the image or
 // where the pixel has no depth (nothing says it was hidden).
 bool hidden_in(const AlignFrame& to, const Eigen::Vector3f& p, float margin_m) {
-  if (to.camera == nullptr || to.depth.counts == nullptr || !(p.z() > 0.0f)) return false;
-  const Vec2 px = to.camera->project(p.cast<double>());
-  const double u = std::floor(px.x() + 0.5), v = std::floor(px.y() + 0.5);
-  if (!(u >= 0.0 && v >= 0.0 && u < to.depth.width && v < to.depth.height)) return false;
-  const uint16_t counts = to.depth.at(static_cast<int>(u), static_cast<int>(v));
-  if (counts == 0) return false;
-  return static_cast<float>(counts * to.depth.unit_m) < p.z() - margin_m;
+  if (to.camera == nullptr || to.depth.counts == nullptr) return false;
+  cloud::PointPixel pixel;
+  double depth_m = 0.0;
+  if (!cloud::measured_depth_of_point(*to.camera, to.depth, p, pixel, depth_m)) return false;
+  return static_cast<float>(depth_m) < p.z() - margin_m;
 }
 
 }  // namespace

@@ -12,12 +12,10 @@ namespace {
 // The surface frame f measured at the pixel of camera-frame point p: false
 // outside the image, under the person or where the pixel has no depth.
 bool measured_at(const segment::Visibility& views, size_t f, const Eigen::Vector3f& p, Eigen::Vector3f& measured) {
-  const segment::FrameImage& image = views.images[f];
   segment::ImagePixel pixel;
-  if (!segment::pixel_of(*views.camera, image, p, pixel) || image.person_at(pixel.index)) return false;
-  const uint16_t counts = image.depth.at(pixel.u, pixel.v);
-  if (counts == 0) return false;
-  measured = views.camera->back_project(pixel.u, pixel.v, counts * image.depth.unit_m).cast<float>();
+  double depth_m = 0.0;
+  if (!segment::measured_depth_at(*views.camera, views.images[f], p, pixel, depth_m)) return false;
+  measured = views.camera->back_project(pixel.u, pixel.v, depth_m).cast<float>();
   return true;
 }
 

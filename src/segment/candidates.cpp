@@ -12,10 +12,8 @@ bool in_view(const Visibility& visibility, size_t f, const Eigen::Vector3f& p, f
   if (visibility.camera == nullptr || f >= visibility.images.size()) return true;
   const FrameImage& image = visibility.images[f];
   ImagePixel pixel;
-  if (!pixel_of(*visibility.camera, image, p, pixel) || image.person_at(pixel.index)) return false;
-  const uint16_t counts = image.depth.at(pixel.u, pixel.v);
-  if (counts == 0) return false;
-  const double depth_m = counts * image.depth.unit_m;
+  double depth_m = 0.0;
+  if (!measured_depth_at(*visibility.camera, image, p, pixel, depth_m)) return false;
   return depth_m >= static_cast<double>(p.z()) - static_cast<double>(tau_m);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cloud/depth_noise.hpp"
+#include "segment/depth_near.hpp"
 
 namespace artseg::segment {
 namespace {
@@ -26,23 +27,9 @@ Landing landing_in(const geometry::PinholeCamera& camera, const FrameImage& imag
   const double z_m = static_cast<double>(moved.z());
   const double threshold_m =
       cloud::static_threshold_m(z_m, labels.static_min_threshold_m, labels.static_sigma_factor);
-  bool on_surface = false, farther = false;
-  const int r = settings.search_px;
-  for (int dv = -r; dv <= r && !on_surface; ++dv) {
-    for (int du = -r; du <= r; ++du) {
-      if (!image.depth.contains(pixel.u + du, pixel.v + dv)) continue;
-      const float depth_m =
-          cloud::depth_or_zero_m(image.depth.at(pixel.u + du, pixel.v + dv), image.depth.unit_m, labels);
-      if (depth_m <= 0.0f) continue;
-      const double difference_m = static_cast<double>(depth_m) - z_m;
-      if (std::abs(difference_m) <= threshold_m) {
-        on_surface = true;
-        break;
-      }
-      if (du == 0 && dv == 0) farther = difference_m > threshold_m;
-    }
-  }
-  if (!on_surface) return farther ? Landing::kMissed : Landing::kNoVote;  // nearer: in front of it, no say
+  const DepthNear near = depth_near(image.depth, pixel, z_m, threshold_m, labels, settings.search_px);
+  if (near == DepthNear::kBeyond) return Landing::kMissed;
+  if (near == DepthNear::kNone) return Landing::kNoVote;  // nearer: in front of it, no say
   // On the surface: is it the same surface (its normal)?
   const auto radius_m = static_cast<float>(std::max(threshold_m, static_cast<double>(cloud.voxel_m)));
   const cloud::Neighbor nn = cloud.tree.nearest(moved, radius_m, hint);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cloud/depth_noise.hpp"
+#include "segment/depth_near.hpp"
 
 namespace artseg::segment {
 namespace {
@@ -19,22 +20,15 @@ Seen seen_at(const geometry::PinholeCamera& camera, const FrameImage& image, con
   ImagePixel pixel;
   if (!pixel_of(camera, image, p, pixel)) return Seen::kNoVote;
   if (image.person_at(pixel.index)) return Seen::kNoVote;  // the person stands there
-  const int u = pixel.u, v = pixel.v;
   const double z_m = static_cast<double>(p.z());
   const double threshold_m =
       cloud::static_threshold_m(z_m, labels.static_min_threshold_m, labels.static_sigma_factor);
-  bool farther = false;
-  for (int dv = -search_px; dv <= search_px; ++dv) {
-    for (int du = -search_px; du <= search_px; ++du) {
-      if (!image.depth.contains(u + du, v + dv)) continue;
-      const float depth_m = cloud::depth_or_zero_m(image.depth.at(u + du, v + dv), image.depth.unit_m, labels);
-      if (depth_m <= 0.0f) continue;
-      const double difference_m = static_cast<double>(depth_m) - z_m;
-      if (std::abs(difference_m) <= threshold_m) return Seen::kStayed;  // the surface is still there
-      if (du == 0 && dv == 0) farther = difference_m > threshold_m;
-    }
+  switch (depth_near(image.depth, pixel, z_m, threshold_m, labels, search_px)) {
+    case DepthNear::kOnSurface: return Seen::kStayed;   // the surface is still there
+    case DepthNear::kBeyond: return Seen::kVacated;
+    case DepthNear::kNone: break;                        // nearer: something in front, no say
   }
-  return farther ? Seen::kVacated : Seen::kNoVote;  // nearer: something in front, no say
+  return Seen::kNoVote;
 }
 
 }  // namespace

@@ -4,13 +4,13 @@
 #pragma once
 
 #include <array>
-#include <cmath>
 #include <cstdint>
 
 #include <Eigen/Core>
 
 #include "align/joint_estimate.hpp"
 #include "cloud/image_view.hpp"
+#include "cloud/point_pixel.hpp"
 #include "geometry/camera.hpp"
 #include "util/span.hpp"
 
@@ -37,22 +37,20 @@ struct Visibility {
 };
 
 // The pixel (nearest to the projection) of camera-frame point p in `image`.
-struct ImagePixel {
-  int u = 0, v = 0;
-  size_t index = 0;  // v * width + u
-};
+using ImagePixel = cloud::PointPixel;
 
 // False when p is not in front of the camera or falls outside the image.
 inline bool pixel_of(const geometry::PinholeCamera& camera, const FrameImage& image, const Eigen::Vector3f& p,
                      ImagePixel& out) {
-  if (!(p.z() > 0.0f)) return false;
-  const Eigen::Vector2d px = camera.project(p.cast<double>());
-  const double u = std::floor(px.x() + 0.5), v = std::floor(px.y() + 0.5);
-  if (!(u >= 0.0 && v >= 0.0 && u < image.depth.width && v < image.depth.height)) return false;
-  out.u = static_cast<int>(u);
-  out.v = static_cast<int>(v);
-  out.index = static_cast<size_t>(out.v) * static_cast<size_t>(image.depth.width) + static_cast<size_t>(out.u);
-  return true;
+  return cloud::pixel_of_point(camera, image.depth, p, out);
+}
+
+// The depth `image` measured at p's pixel: false outside the image, under the
+// person, or where the pixel has no measurement.
+inline bool measured_depth_at(const geometry::PinholeCamera& camera, const FrameImage& image, const Eigen::Vector3f& p,
+                              ImagePixel& pixel, double& depth_m) {
+  if (!pixel_of(camera, image, p, pixel) || image.person_at(pixel.index)) return false;
+  return cloud::measured_depth_at_pixel(image.depth, pixel, depth_m);
 }
 
 // The motions from the reference (alignment frame 0) into each used frame.
