@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "fit/masked_moments.hpp"
 #include "fit/ransac.hpp"
 #include "fit/robust_problem.hpp"
 #include "geometry/unit_vector.hpp"
@@ -119,20 +120,9 @@ solve::LmResult refine_circle(const Vec3* points, const uint8_t* mask, size_t n,
 }
 
 bool algebraic_circle(const Vec3* points, const uint8_t* mask, size_t n, Circle3* circle) {
-  Vec3 centroid = Vec3::Zero();
-  size_t count = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (mask[i] != 0) {
-      centroid += points[i];
-      ++count;
-    }
-  }
-  if (count < 3) return false;
-  centroid /= static_cast<double>(count);
-  Mat3 scatter = Mat3::Zero();
-  for (size_t i = 0; i < n; ++i) {
-    if (mask[i] != 0) scatter += (points[i] - centroid) * (points[i] - centroid).transpose();
-  }
+  Vec3 centroid;
+  Mat3 scatter;
+  if (masked_centroid_scatter(points, mask, n, centroid, scatter) < 3) return false;
   const Eigen::SelfAdjointEigenSolver<Mat3> eigen(scatter);
   if (eigen.info() != Eigen::Success) return false;
   const Vec3 e1 = eigen.eigenvectors().col(2);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "fit/masked_moments.hpp"
 #include "fit/ransac.hpp"
 #include "fit/robust_problem.hpp"
 #include "geometry/unit_vector.hpp"
@@ -17,23 +18,9 @@ constexpr double kMinSampleSeparation_m = 1e-9;
 
 // The total-least-squares line of the masked points (centroid + principal axis).
 bool principal_line(const Vec3* points, const uint8_t* mask, size_t n, Line3* line) {
-  Vec3 centroid = Vec3::Zero();
-  size_t count = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (mask[i] != 0) {
-      centroid += points[i];
-      ++count;
-    }
-  }
-  if (count < 2) return false;
-  centroid /= static_cast<double>(count);
-  Mat3 scatter = Mat3::Zero();
-  for (size_t i = 0; i < n; ++i) {
-    if (mask[i] != 0) {
-      const Vec3 d = points[i] - centroid;
-      scatter += d * d.transpose();
-    }
-  }
+  Vec3 centroid;
+  Mat3 scatter;
+  if (masked_centroid_scatter(points, mask, n, centroid, scatter) < 2) return false;
   const Eigen::SelfAdjointEigenSolver<Mat3> eigen(scatter);
   if (eigen.info() != Eigen::Success || !(eigen.eigenvalues()(2) > 0.0)) return false;
   line->point = centroid;

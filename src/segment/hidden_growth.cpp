@@ -5,6 +5,7 @@
 
 #include "cloud/depth_noise.hpp"
 #include "segment/connected_growth.hpp"
+#include "segment/seen_through.hpp"
 #include "segment/visibility.hpp"
 
 namespace artseg::segment {
@@ -17,7 +18,6 @@ size_t grow_mask_over_hidden(const cloud::DepthView& depth, Span<const cloud::Pi
   if (!settings.enabled || depth.width <= 0 || depth.height <= 0) return 0;
   const Eigen::Matrix3f rotation = T_ref_frame.rotation.cast<float>();
   const Eigen::Vector3f translation = T_ref_frame.translation.cast<float>();
-  const auto width = static_cast<size_t>(depth.width);
   const FrameImage reference{reference_depth, {}};  // for pixel_of (no person in the reference)
 
   // Whether the pixel, of depth z_m, is a hidden face of the part.
@@ -26,14 +26,7 @@ size_t grow_mask_over_hidden(const cloud::DepthView& depth, Span<const cloud::Pi
     // Farther than the reference at its own pixel: seen through where the
     // part was (into a chest, an oven), not a face of the part, which moved
     // out of the furniture.
-    const float behind_m = cloud::depth_or_zero_m(
-        reference_depth.at(static_cast<int>(pixel % width), static_cast<int>(pixel / width)), reference_depth.unit_m,
-        range);
-    if (behind_m > 0.0f &&
-        static_cast<double>(z_m - behind_m) >
-            cloud::static_threshold_m(behind_m, range.static_min_threshold_m, range.static_sigma_factor)) {
-      return false;
-    }
+    if (seen_through_reference(reference_depth, pixel, z_m, range)) return false;
     const Eigen::Vector3f x_ref = rotation * rays.point(pixel, z_m) + translation;
     ImagePixel seen_at;
     if (!pixel_of(camera, reference, x_ref, seen_at)) return false;

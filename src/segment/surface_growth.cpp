@@ -4,6 +4,7 @@
 
 #include "cloud/depth_noise.hpp"
 #include "segment/connected_growth.hpp"
+#include "segment/seen_through.hpp"
 
 namespace artseg::segment {
 
@@ -20,18 +21,10 @@ size_t grow_mask_over_surface(const cloud::DepthView& depth, Span<const cloud::P
   const auto qualifies = [&](size_t pixel, float z_m) {
     const cloud::PixelLabel label = labels[pixel];
     if (label != cloud::PixelLabel::kStatic && label != cloud::PixelLabel::kDynamic) return false;
-    if (label == cloud::PixelLabel::kDynamic) {
-      // Farther than the reference at its own pixel: seen through where the
-      // part was (what an opened lid uncovers), not the part.
-      const auto width = static_cast<size_t>(depth.width);
-      const float behind_m = cloud::depth_or_zero_m(
-          reference_depth.at(static_cast<int>(pixel % width), static_cast<int>(pixel / width)), reference_depth.unit_m,
-          range);
-      if (behind_m > 0.0f &&
-          static_cast<double>(z_m - behind_m) >
-              cloud::static_threshold_m(behind_m, range.static_min_threshold_m, range.static_sigma_factor)) {
-        return false;
-      }
+    // Farther than the reference at its own pixel: seen through where the
+    // part was (what an opened lid uncovers), not the part.
+    if (label == cloud::PixelLabel::kDynamic && seen_through_reference(reference_depth, pixel, z_m, range)) {
+      return false;
     }
     const Eigen::Vector3f x = rays.point(pixel, z_m);
     const Eigen::Vector3f x_ref = rotation * x + translation;
