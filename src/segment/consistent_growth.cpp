@@ -10,8 +10,9 @@ namespace artseg::segment {
 namespace {
 
 // Per reference point: kTaken once in the part; the others are what decide()
-// found (kNearAxis: no frame moved it far enough to judge it).
-enum Decision : int32_t { kUnknown = -1, kRejected = 0, kTaken = 1, kConsistent = 2, kNearAxis = 3 };
+// found (kNearAxis: no frame moved it far enough to judge it; kUnjudged: the
+// frames moved it but fewer than min_landed_frames saw it, none against it).
+enum Decision : int32_t { kUnknown = -1, kRejected = 0, kTaken = 1, kConsistent = 2, kNearAxis = 3, kUnjudged = 4 };
 
 enum class Landing { kNoVote, kLanded, kMissed };
 
@@ -129,6 +130,9 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
       }
     }
     if (shifted == 0) return kNearAxis;
+    // A face the turn takes away from the camera (a seat's side) is seen by no
+    // frame that moved it: no evidence either way.
+    if (settings.continue_unjudged && missed == 0 && landed < settings.min_landed_frames) return kUnjudged;
     const bool consistent =
         landed >= settings.min_landed_frames &&
         static_cast<double>(missed) <= settings.max_missed_fraction * static_cast<double>(landed + missed);
@@ -154,12 +158,13 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
       const bool connected = distance2_m2 <= tolerance2;
       // Across a gap only a point the frames judged (an armrest on posts too
       // thin to join it to the seat), never one at the axis.
-      if (!connected && state == kNearAxis) return;
+      if (!connected && (state == kNearAxis || state == kUnjudged)) return;
       if (state == kUnknown) state = decide(other);
-      // A point at the axis, which no frame could judge, continues the surface
-      // of the part point that reached it (the middle of a seat).
+      // A point at the axis, or one the frames did not see, which no frame
+      // could judge, continues the surface of the part point that reached it
+      // (the middle of a seat, its side turned away).
       const bool take = state == kConsistent ||
-                        (connected && state == kNearAxis &&
+                        (connected && (state == kNearAxis || state == kUnjudged) &&
                          reference.normals[other].dot(reference.normals[from]) >= agree);
       if (!take) return;
       state = kTaken;

@@ -15,7 +15,8 @@
 // one that no frame moved that far (the middle of the seat) is taken from a
 // part neighbour whose normal agrees with its own. A point the frames judge
 // is taken across a gap too, up to gap_m from the part (a chair's armrests);
-// one at the axis only from a connected neighbour.
+// one at the axis, or one the frames moved but did not see, only from a
+// connected neighbour.
 //
 // Where it stops: the static scene that is not a surface of revolution about
 // the axis (a chair's legs, a door's frame and wall) moves off itself and is
@@ -80,6 +81,11 @@ struct ConsistentGrowSettings {
   // oven_door_oblique 0.329 / 0.264 -> 0.326 / 0.262 (its axis, 7-12 cm off,
   // fails the hinged test), the other scenes unchanged (hinged: not grown).
   double gap_m = 0.10;
+  // A point the frames moved but did not see (fewer than min_landed_frames
+  // landed, none missed: a seat's side that the turn takes away from the
+  // camera, seen in the reference only) is taken like one at the axis: from a
+  // connected part neighbour whose normal agrees with its own.
+  bool continue_unjudged = true;
 };
 
 // Adds to `flags` (1 = part) the reference points (frames[0]) connected to

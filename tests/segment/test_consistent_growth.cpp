@@ -413,3 +413,44 @@ TEST_CASE("growth consistent with the motion: nothing without a revolute joint, 
     CHECK(flags == seeds);
   }
 }
+
+TEST_CASE("growth consistent with the motion: the seat's side that the turn takes from the camera") {
+  // From in front, a little above the seat: its rim is seen from 75 degrees
+  // left to 75 degrees right of the view. The turn (positive, about +z) takes
+  // the rim's right part away from the camera: a point within ~35 degrees of
+  // its right silhouette is seen by at most one frame that moved it (0.3 rad
+  // later), by none that far on; the rest lands in two frames or more.
+  const TurningScene chair = swivel_chair(Vec3(0.0, -1.5, 1.1));
+  const std::vector<uint8_t> seeds = chair.seeds(kBackRest);
+  REQUIRE(chair.count(seeds, kBackRest).second > 100);
+  // The rim's right part: azimuth (from +x, counter-clockwise) -50 .. -15
+  // degrees; the camera looks from -90.
+  const auto right_rim = [&](const std::vector<uint8_t>& flags) {
+    size_t total = 0, taken = 0;
+    for (size_t k = 0; k < flags.size(); ++k) {
+      const Vec3 w = chair.world(k);
+      if (chair.reference_id[k] != kSeat || std::hypot(w.x(), w.y()) < 0.24 || w.z() > 0.475) continue;
+      const double azimuth_deg = std::atan2(w.y(), w.x()) * 180.0 / M_PI;
+      if (azimuth_deg < -50.0 || azimuth_deg > -15.0) continue;
+      ++total;
+      taken += flags[k];
+    }
+    return std::make_pair(total, taken);
+  };
+  ConsistentGrowSettings judged_only;
+  judged_only.continue_unjudged = false;
+  std::vector<uint8_t> before = seeds;
+  chair.grow(before, judged_only);
+  std::vector<uint8_t> after = seeds;
+  chair.grow(after);
+  const auto [rim_total, rim_before] = right_rim(before);
+  const auto rim_after = right_rim(after).second;
+  CAPTURE(rim_total, rim_before, rim_after, chair.count(before, kSeat).second, chair.count(after, kSeat).second,
+          chair.count(after, kSeat).first);
+  REQUIRE(rim_total > 50);
+  // Without the rule none of it (0 of 212), with it nearly all (205).
+  CHECK(rim_before < rim_total / 2);
+  CHECK(rim_after >= (rim_total * 9) / 10);
+  CHECK(chair.count(after, kColumn).second == 0);
+  CHECK(chair.count(after, kFloor).second == 0);
+}
