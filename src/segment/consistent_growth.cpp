@@ -94,7 +94,9 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
     ++part_count;
   }
   if (part_count == 0) return 0;  // no part to grow from
-  if (static_cast<double>(at_axis) >= settings.hinged_min_fraction * static_cast<double>(part_count)) return 0;
+  // A hinged part: only its rim, one ring of connected points the frames judge.
+  const bool hinged = static_cast<double>(at_axis) >= settings.hinged_min_fraction * static_cast<double>(part_count);
+  if (hinged && !settings.hinged_rim) return 0;
   const auto max_axial = static_cast<float>(settings.max_axial_m);
   const auto column_radius = static_cast<float>(settings.column_max_radius_m);
   const auto column_dot = static_cast<float>(settings.column_dot);
@@ -142,7 +144,7 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
   const auto tolerance = static_cast<float>(
       std::max(clusters.tolerance_m, clusters.tolerance_voxels * static_cast<double>(reference.voxel_m)));
   const float tolerance2 = tolerance * tolerance;
-  const float reach = std::max(tolerance, static_cast<float>(settings.gap_m));
+  const float reach = hinged ? tolerance : std::max(tolerance, static_cast<float>(settings.gap_m));
   size_t head = 0, tail = 0;
   for (size_t k = 0; k < n; ++k) {
     scratch.cluster_of[k] = flags[k] != 0 ? kTaken : kUnknown;
@@ -164,12 +166,12 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
       // could judge, continues the surface of the part point that reached it
       // (the middle of a seat, its side turned away).
       const bool take = state == kConsistent ||
-                        (connected && (state == kNearAxis || state == kUnjudged) &&
+                        (!hinged && connected && (state == kNearAxis || state == kUnjudged) &&
                          reference.normals[other].dot(reference.normals[from]) >= agree);
       if (!take) return;
       state = kTaken;
       flags[other] = 1;
-      scratch.queue[tail++] = other;
+      if (!hinged) scratch.queue[tail++] = other;  // a hinged part's rim does not grow on
       ++added;
     });
   }

@@ -25,7 +25,7 @@
 // normal points away from the axis within column_max_radius_m of it is not
 // taken, and nothing is taken farther along the axis than max_axial_m beyond
 // the part. Only revolute joints, and only parts that turn about an axis away
-// from them (not a hinged panel: see hinged_min_fraction).
+// from them (a hinged panel only by its rim: see hinged_rim).
 #pragma once
 
 #include <cstdint>
@@ -64,7 +64,7 @@ struct ConsistentGrowSettings {
   double column_dot = 0.5;
   double max_axial_m = 0.15;  // along the axis, at most this beyond the part's extent
   // A hinged part (a door, a lid, an oven door: at least this fraction of its
-  // points within hinge_radius_m of the axis) is not grown: the band along its
+  // points within hinge_radius_m of the axis) is grown by one ring at most (hinged_rim): the band along its
   // axis is grow_along_axis's, and the planes across its axis (the floor under
   // a door, a cabinet's top) are invariant under its motion. A turning part
   // sits around its axis, away from it (the catalog: the chairs' segmented back
@@ -72,6 +72,16 @@ struct ConsistentGrowSettings {
   // points within 5 cm).
   double hinge_radius_m = 0.05;
   double hinged_min_fraction = 0.01;
+  // A hinged part gets its rim only: the reference points connected to it
+  // (within the clustering tolerance, no gap) that the frames judge
+  // consistent, one ring, not grown on from there (the segmentation leaves a
+  // lid's outline out: its voxels mix the lid and the box's face, and the
+  // candidate test's normals fail there). The catalog (take0 / take1000):
+  // door_far_above 0.879 / 0.887 -> 0.903 / 0.906, lid_chest_above 0.866 /
+  // 0.869 -> 0.877 / 0.886, lid_toybox 0.883 / 0.882 -> 0.889 / 0.892, fridge
+  // 0.949 / 0.954 -> 0.961 / 0.962, oven_door_oblique 0.793 / 0.833 -> 0.813 /
+  // 0.840; door_right_hinge 0.930 / 0.927 -> 0.929 / 0.933; joints unchanged.
+  bool hinged_rim = true;
   // A point the frames judge consistent is taken across a gap up to this wide
   // from the part (beyond the clustering tolerance): a chair's armrests sit on
   // posts 3 cm thick that the 1.5 cm voxels do not join to the seat, 8 cm from

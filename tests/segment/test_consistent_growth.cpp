@@ -338,7 +338,7 @@ TEST_CASE("growth consistent with the motion: a door takes nothing of its wall")
   artseg::test::MiniScene scene = artseg::test::cabinet_door();
   const std::vector<double> states = {0.0, 0.3, 0.6, 0.9, 1.2};
   std::vector<std::vector<uint16_t>> depth_mm(states.size());
-  std::vector<artseg::test::OwnedCloud> clouds(states.size());
+  std::vector<artseg::test::OwnedCloud> clouds(states.size()), turned(states.size());
   std::vector<bool> on_door;
   for (size_t f = 0; f < states.size(); ++f) {
     std::vector<uint8_t> part;
@@ -350,10 +350,14 @@ TEST_CASE("growth consistent with the motion: a door takes nothing of its wall")
         const Vec3 p = scene.camera.back_project(u, v, depth_mm[f][k] * 1e-3);
         // Box faces seen from the camera: the door, carcass and wall face it.
         clouds[f].add(p.cast<float>(), Vec3f(0, 0, -1), false);
+        // The same with the door's normal turned by its state.
+        const Vec3 door_normal = artseg::geometry::joint_motion(scene.joint, states[f]).rotation * Vec3(0, 0, -1);
+        turned[f].add(p.cast<float>(), part[k] != 0 ? door_normal.cast<float>() : Vec3f(0, 0, -1), false);
         if (f == 0) on_door.push_back(part[k] != 0);
       }
     }
     clouds[f].finish(0.01f);
+    turned[f].finish(0.01f);
   }
   artseg::align::JointEstimate estimate;
   estimate.joint = scene.joint;
@@ -364,26 +368,71 @@ TEST_CASE("growth consistent with the motion: a door takes nothing of its wall")
   for (size_t k = 0; k < seeds.size(); ++k) seeds[k] = on_door[k] ? 1 : 0;
 
   std::vector<FrameImage> images(states.size());
-  std::vector<const artseg::cloud::FrameCloud*> frames;
+  std::vector<const artseg::cloud::FrameCloud*> frames, turned_frames;
   for (size_t f = 0; f < states.size(); ++f) {
     images[f].depth = artseg::cloud::DepthView{depth_mm[f].data(), scene.camera.width, scene.camera.height,
                                                static_cast<size_t>(scene.camera.width), 0.001};
     frames.push_back(&clouds[f].cloud);
+    turned_frames.push_back(&turned[f].cloud);
   }
-  const auto grow = [&](std::vector<uint8_t>& flags, const ConsistentGrowSettings& settings) {
+  const auto grow = [&](std::vector<uint8_t>& flags, const ConsistentGrowSettings& settings,
+                        bool turned_normals = false) {
+    const std::vector<const artseg::cloud::FrameCloud*>& used = turned_normals ? turned_frames : frames;
     std::vector<int32_t> decided(flags.size());
     std::vector<uint32_t> queue(flags.size());
     return grow_consistent_with_motion(
-        Span<const artseg::cloud::FrameCloud* const>(frames.data(), frames.size()), estimate,
+        Span<const artseg::cloud::FrameCloud* const>(used.data(), used.size()), estimate,
         Visibility{&scene.camera, Span<const FrameImage>(images.data(), images.size())},
         artseg::cloud::LabelSettings{}, ClusterSettings{}, settings, 0.035,
         ClusterScratch{Span<int32_t>(decided.data(), decided.size()), Span<uint32_t>(queue.data(), queue.size())},
         Span<uint8_t>(flags.data(), flags.size()));
   };
-  // A hinged part is not grown at all.
+  // A hinged part gets only its rim: here none (the carcass and the wall
+  // around the door move off themselves).
   std::vector<uint8_t> flags = seeds;
   CHECK(grow(flags, ConsistentGrowSettings{}) == 0);
   CHECK(flags == seeds);
+  {
+    // The door without its outline (a 3 cm band), its normals turned with it
+    // in the frames: one ring of the band, the points within the clustering
+    // tolerance (1.6 cm) of the seeds, comes back; not the rest of the band,
+    // nor the carcass. The whole door as the seed takes nothing either.
+    std::vector<uint8_t> whole = seeds;
+    CHECK(grow(whole, ConsistentGrowSettings{}, true) == 0);
+    std::vector<uint8_t> inner(seeds.size(), 0);
+    const auto door_distance = [&](size_t k) {  // from the seeds' rectangle, in the door's plane
+      const Vec3f& p = clouds[0].positions[k];
+      return std::max({std::abs(p.x()) - 0.27f, std::abs(p.y()) - 0.37f, 0.0f});
+    };
+    for (size_t k = 0; k < seeds.size(); ++k) inner[k] = on_door[k] && door_distance(k) == 0.0f ? 1 : 0;
+    std::vector<uint8_t> rim = inner;
+    const size_t added = grow(rim, ConsistentGrowSettings{}, true);
+    size_t near_total = 0, near_taken = 0, far_taken = 0, off_door = 0;
+    for (size_t k = 0; k < seeds.size(); ++k) {
+      if (inner[k] != 0) continue;
+      if (!on_door[k]) {
+        off_door += rim[k];
+        continue;
+      }
+      const float distance = door_distance(k);
+      if (distance > 0.0f && distance < 0.012f && clouds[0].positions[k].x() > -0.15f) {  // away from the hinge
+        ++near_total;
+        near_taken += rim[k];
+      }
+      if (distance > 0.02f) far_taken += rim[k];
+    }
+    CAPTURE(added, near_total, near_taken, far_taken, off_door);
+    CHECK(near_total > 20);
+    CHECK(near_taken >= (near_total * 9) / 10);
+    CHECK(far_taken == 0);
+    CHECK(off_door == 0);
+    // Without the rim rule a hinged part is not grown at all.
+    ConsistentGrowSettings no_rim;
+    no_rim.hinged_rim = false;
+    rim = inner;
+    CHECK(grow(rim, no_rim, true) == 0);
+    CHECK(rim == inner);
+  }
   // Nor, with that rule off, into the carcass or the wall: they move off themselves.
   ConsistentGrowSettings ungated;
   ungated.hinged_min_fraction = 2.0;
