@@ -11,8 +11,9 @@ namespace artseg::segment {
 namespace {
 
 // Per reference point: kTaken once in the part; the others are what decide()
-// found (kNearAxis: no frame moved it far enough to judge it).
-enum Decision : int32_t { kUnknown = -1, kRejected = 0, kTaken = 1, kConsistent = 2, kNearAxis = 3 };
+// found (kNearAxis: no frame moved it far enough to judge it; kUnjudged: the
+// frames moved it but fewer than min_landed_frames saw it, none against it).
+enum Decision : int32_t { kUnknown = -1, kRejected = 0, kTaken = 1, kConsistent = 2, kNearAxis = 3, kUnjudged = 4 };
 
 enum class Landing { kNoVote, kLanded, kMissed };
 
@@ -80,7 +81,9 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
     ++part_count;
   }
   if (part_count == 0) return 0;  // no part to grow from
-  if (static_cast<double>(at_axis) >= settings.hinged_min_fraction * static_cast<double>(part_count)) return 0;
+  // A hinged part: only its rim, one ring of connected points the frames judge.
+  const bool hinged = static_cast<double>(at_axis) >= settings.hinged_min_fraction * static_cast<double>(part_count);
+  if (hinged && !settings.hinged_rim) return 0;
   const auto max_axial = static_cast<float>(settings.max_axial_m);
   const auto column_radius = static_cast<float>(settings.column_max_radius_m);
   const auto column_dot = static_cast<float>(settings.column_dot);
@@ -116,6 +119,9 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
       }
     }
     if (shifted == 0) return kNearAxis;
+    // A face the turn takes away from the camera (a seat's side) is seen by no
+    // frame that moved it: no evidence either way.
+    if (settings.continue_unjudged && missed == 0 && landed < settings.min_landed_frames) return kUnjudged;
     const bool consistent =
         landed >= settings.min_landed_frames &&
         static_cast<double>(missed) <= settings.max_missed_fraction * static_cast<double>(landed + missed);
@@ -125,7 +131,7 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
   const auto tolerance = static_cast<float>(
       std::max(clusters.tolerance_m, clusters.tolerance_voxels * static_cast<double>(reference.voxel_m)));
   const float tolerance2 = tolerance * tolerance;
-  const float reach = std::max(tolerance, static_cast<float>(settings.gap_m));
+  const float reach = hinged ? tolerance : std::max(tolerance, static_cast<float>(settings.gap_m));
   size_t head = 0, tail = 0;
   for (size_t k = 0; k < n; ++k) {
     scratch.cluster_of[k] = flags[k] != 0 ? kTaken : kUnknown;
@@ -141,17 +147,18 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
       const bool connected = distance2_m2 <= tolerance2;
       // Across a gap only a point the frames judged (an armrest on posts too
       // thin to join it to the seat), never one at the axis.
-      if (!connected && state == kNearAxis) return;
+      if (!connected && (state == kNearAxis || state == kUnjudged)) return;
       if (state == kUnknown) state = decide(other);
-      // A point at the axis, which no frame could judge, continues the surface
-      // of the part point that reached it (the middle of a seat).
+      // A point at the axis, or one the frames did not see, which no frame
+      // could judge, continues the surface of the part point that reached it
+      // (the middle of a seat, its side turned away).
       const bool take = state == kConsistent ||
-                        (connected && state == kNearAxis &&
+                        (!hinged && connected && (state == kNearAxis || state == kUnjudged) &&
                          reference.normals[other].dot(reference.normals[from]) >= agree);
       if (!take) return;
       state = kTaken;
       flags[other] = 1;
-      scratch.queue[tail++] = other;
+      if (!hinged) scratch.queue[tail++] = other;  // a hinged part's rim does not grow on
       ++added;
     });
   }
