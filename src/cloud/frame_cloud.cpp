@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstddef>
 
-#include "cloud/normals_x4.hpp"
 #include "cloud/voxel_key.hpp"
 
 namespace artseg::cloud {
@@ -35,23 +34,12 @@ size_t pixel_of(const Sample& s, int width) {
 
 float depth_of(const Sample& s, const FrameInputs& in) { return in.table.metres(in.depth.at(s.u, s.v)); }
 
-// normal_at's table form, bit for bit, for the run's samples [first, first +
-// lanes) (lanes <= 4), four at once (normals_x4), inlined into the pass that
-// sums the normals.
-void normals_here(const FrameInputs& in, const SampleRun& run, size_t first, int lanes, Vec3f (&normal)[4],
-                  bool (&has)[4]) {
+// normal_at's table form, bit for bit (the same template), inlined into the
+// pass that sums the normals instead of called for every pixel.
+bool normal_here(const FrameInputs& in, const Sample& s, float depth_m, Vec3f& normal_out) {
   const DepthTable& table = in.table;
   const auto metres_of = [&table](uint16_t count) { return table.metres(count); };
-  int u[4] = {0, 0, 0, 0};
-  int v[4] = {0, 0, 0, 0};
-  float depth_m[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-  for (int i = 0; i < lanes; ++i) {
-    const Sample& s = run[first + static_cast<size_t>(i)];
-    u[i] = s.u;
-    v[i] = s.v;
-    depth_m[i] = depth_of(s, in);
-  }
-  normals_x4(in.depth, metres_of, in.rays, u, v, depth_m, lanes, in.settings.normals, normal, has);
+  return detail::normal_from(in.depth, metres_of, in.rays, s.u, s.v, depth_m, in.settings.normals, normal_out);
 }
 
 // The slot of key in the table: its cell, or the empty slot where it goes.
@@ -120,11 +108,7 @@ void add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t 
   forget_recent(scratch);
   const float inverse_voxel = 1.0f / voxel_m;
   VoxelScratch::RecentKey last{kEmptyKey, 0};
-  Vec3f normals[4];
-  bool has_normal[4] = {false, false, false, false};
   for (size_t k = 0; k < run.count; ++k) {
-    const auto lane = static_cast<int>(k % 4);
-    if (lane == 0) normals_here(in, run, k, static_cast<int>(std::min<size_t>(4, run.count - k)), normals, has_normal);
     const Sample& s = run[k];
     const size_t pixel = pixel_of(s, in.depth.width);
     const float depth_m = depth_of(s, in);
@@ -150,8 +134,8 @@ void add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t 
     cell.sum[0] += p.x();
     cell.sum[1] += p.y();
     cell.sum[2] += p.z();
-    if (has_normal[lane]) {
-      const Vec3f& n = normals[lane];
+    Vec3f n = Vec3f::Zero();
+    if (normal_here(in, s, depth_m, n)) {
       cell.normal_sum[0] += n.x();
       cell.normal_sum[1] += n.y();
       cell.normal_sum[2] += n.z();

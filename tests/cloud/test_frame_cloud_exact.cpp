@@ -5,8 +5,6 @@
 // the region of interest, with holes and out-of-range depth, row padding.
 #include <catch2/catch.hpp>
 
-#include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -16,7 +14,6 @@
 #include "cloud/depth_table.hpp"
 #include "cloud/frame_cloud.hpp"
 #include "cloud/normals.hpp"
-#include "cloud/normals_x4.hpp"
 #include "reference_frame_cloud.hpp"
 #include "support/random.hpp"
 #include "support/test_camera.hpp"
@@ -291,60 +288,6 @@ TEST_CASE("the depth table, table labels and table normals equal the direct conv
       }
     }
     CHECK(normals > pixels / 2);
-  }
-}
-
-TEST_CASE("normals_x4 equals the plain normal rule in every lane") {
-  LabelSettings range;
-  const Tables tables(range);
-  const auto metres_of = [&tables](uint16_t count) { return tables.depth.metres(count); };
-  NormalSettings narrow;
-  narrow.half_window_px = 3;
-  narrow.max_depth_change_factor = 0.02;
-  for (const NormalSettings& settings : {NormalSettings{}, narrow}) {
-    for (uint64_t seed = 21; seed <= 23; ++seed) {
-      const Images images(seed);
-      const DepthView view = images.frame_view();
-      // Every pixel with a depth, in scan order, then shuffled (lanes mixing
-      // the border, holes and edges, far apart in the image).
-      std::vector<std::array<int, 2>> pixels;
-      for (int v = 0; v < kH; ++v) {
-        for (int u = 0; u < kW; ++u) {
-          if (depth_or_zero_m(view.at(u, v), kUnitM, range) > 0.0f) pixels.push_back({u, v});
-        }
-      }
-      for (const bool shuffled : {false, true}) {
-        std::vector<std::array<int, 2>> order = pixels;
-        if (shuffled) std::shuffle(order.begin(), order.end(), std::mt19937_64(seed));
-        size_t with_normal = 0;
-        for (size_t first = 0; first < order.size();) {
-          // Groups of 4, and now and then a shorter one (the end of a run).
-          const int lanes = static_cast<int>(std::min<size_t>(first % 7 == 3 ? 3 : 4, order.size() - first));
-          int u[4] = {0, 0, 0, 0};
-          int v[4] = {0, 0, 0, 0};
-          float z[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-          for (int i = 0; i < lanes; ++i) {
-            u[i] = order[first + static_cast<size_t>(i)][0];
-            v[i] = order[first + static_cast<size_t>(i)][1];
-            z[i] = depth_or_zero_m(view.at(u[i], v[i]), kUnitM, range);
-          }
-          Vec3f normal[4] = {Vec3f::Zero(), Vec3f::Zero(), Vec3f::Zero(), Vec3f::Zero()};
-          bool has[4] = {false, false, false, false};
-          normals_x4(view, metres_of, tables.rays, u, v, z, lanes, settings, normal, has);
-          for (int i = 0; i < lanes; ++i) {
-            Vec3f expected = Vec3f::Zero();
-            const bool has_expected = plain_normal(view, tables.rays, range, u[i], v[i], z[i], settings, expected);
-            REQUIRE(has[i] == has_expected);
-            if (has_expected) {
-              CHECK(same_bits(normal[i].data(), expected.data(), 3));
-              ++with_normal;
-            }
-          }
-          first += static_cast<size_t>(lanes);
-        }
-        CHECK(with_normal > pixels.size() / 2);  // most lanes have a normal (the comparison means something)
-      }
-    }
   }
 }
 
