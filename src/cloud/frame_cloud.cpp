@@ -102,8 +102,9 @@ bool run_fits(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t
 }
 
 // Adds the run's samples to the table at one edge, with their normals, until
-// a new cell would outnumber limit (the pass then stops, as a partial pass).
-void add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t limit, Span<VoxelScratch::Cell> table,
+// a new cell would outnumber limit (the pass then stops, as a partial pass,
+// and returns false: exactly when run_fits says the run does not fit).
+bool add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t limit, Span<VoxelScratch::Cell> table,
              VoxelScratch& scratch, size_t& cell_count) {
   forget_recent(scratch);
   const float inverse_voxel = 1.0f / voxel_m;
@@ -123,7 +124,7 @@ void add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t 
       const size_t slot = find_slot(table, key);
       VoxelScratch::Cell& cell = table[slot];
       if (cell.key == kEmptyKey) {
-        if (cell_count == limit) return;
+        if (cell_count == limit) return false;
         cell = VoxelScratch::Cell{key, {0, 0, 0}, {0, 0, 0}, 0, static_cast<uint32_t>(pixel)};
         scratch.insertion_order[cell_count++] = static_cast<uint32_t>(slot);
       }
@@ -141,6 +142,39 @@ void add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t 
       cell.normal_sum[2] += n.z();
     }
     ++cell.count;
+  }
+  return true;
+}
+
+// Adds the run at the first edge of voxel_m, voxel_m * factor, ... (at most
+// max_coarsening steps) where it fits, or partially at the last edge; returns
+// whether it fitted and sets voxel_out to the edge. The same cells as trials
+// (run_fits) at each edge followed by one add_run at the chosen edge: at the
+// step where the last build fitted (scratch.fitted_step) and at the last one,
+// add_run is the trial itself (undone when it stops short and a coarser edge
+// remains); before it run_fits tries the finer edges.
+bool add_coarsened(const SampleRun& run, const FrameInputs& in, size_t limit, int& fitted_step,
+                   Span<VoxelScratch::Cell> table, VoxelScratch& scratch, size_t& cell_count, float& voxel_out) {
+  const size_t cells_before = cell_count;
+  float voxel_m = in.settings.voxel_m;
+  for (int step = 0;; ++step) {
+    const bool last = step >= in.settings.max_coarsening;
+    if (last || step >= fitted_step) {
+      const bool fits = add_run(run, in, voxel_m, limit, table, scratch, cell_count);
+      if (fits || last) {
+        fitted_step = step;
+        voxel_out = voxel_m;
+        return fits;
+      }
+      clear_inserted(table, scratch, cells_before, cell_count);
+      cell_count = cells_before;
+    } else if (run_fits(run, in, voxel_m, cells_before, limit, table, scratch)) {
+      add_run(run, in, voxel_m, limit, table, scratch, cell_count);
+      fitted_step = step;
+      voxel_out = voxel_m;
+      return true;
+    }
+    voxel_m *= in.settings.coarsening_factor;
   }
 }
 
@@ -192,6 +226,8 @@ void VoxelScratch::reserve(Arena& arena, size_t cloud_capacity, size_t pixel_cou
   recent = arena.allocate<RecentKey>(kRecentKeys);
   tree_keys = arena.allocate<KdSortKey>(cloud_capacity);
   samples = arena.allocate<Sample>(pixel_count);
+  fitted_step[0] = 0;
+  fitted_step[1] = 0;
 }
 
 Span<VoxelScratch::Cell> VoxelScratch::table_for(size_t cell_limit) const {
@@ -224,25 +260,17 @@ void build_frame_cloud(const DepthView& depth, Span<const PixelLabel> labels,
   // take at most half the capacity before their edge grows too (at most
   // max_coarsening times; the last edge stays even if it does not fit).
   const size_t dynamic_limit = capacity / 2;
-  float dynamic_voxel_m = settings.voxel_m;
-  bool dynamic_fits = run_fits(dynamic_run, in, dynamic_voxel_m, 0, dynamic_limit, cells, scratch);
-  for (int step = 1; step <= settings.max_coarsening && !dynamic_fits; ++step) {
-    dynamic_voxel_m *= settings.coarsening_factor;
-    dynamic_fits = run_fits(dynamic_run, in, dynamic_voxel_m, 0, dynamic_limit, cells, scratch);
-  }
-  // The cells the dynamic pass makes: all of them, or the limit where it stops.
   size_t cell_count = 0;
-  add_run(dynamic_run, in, dynamic_voxel_m, dynamic_limit, cells, scratch, cell_count);
-  // The static points into what is left, coarsened the same way. A trial
-  // counts the static cells on their own, after the dynamic ones (the two
-  // never share a key).
+  float dynamic_voxel_m = settings.voxel_m;
+  const bool dynamic_fits =
+      add_coarsened(dynamic_run, in, dynamic_limit, scratch.fitted_step[0], cells, scratch, cell_count, dynamic_voxel_m);
+  // The static points into what is left (after the dynamic cells, or the
+  // limit where their pass stopped), coarsened the same way. A trial counts
+  // the static cells on their own, after the dynamic ones (the two never
+  // share a key).
   float static_voxel_m = settings.voxel_m;
-  bool static_fits = run_fits(static_run, in, static_voxel_m, cell_count, capacity, cells, scratch);
-  for (int step = 1; step <= settings.max_coarsening && !static_fits; ++step) {
-    static_voxel_m *= settings.coarsening_factor;
-    static_fits = run_fits(static_run, in, static_voxel_m, cell_count, capacity, cells, scratch);
-  }
-  add_run(static_run, in, static_voxel_m, capacity, cells, scratch, cell_count);
+  const bool static_fits =
+      add_coarsened(static_run, in, capacity, scratch.fitted_step[1], cells, scratch, cell_count, static_voxel_m);
   out.dynamic_voxel_m = dynamic_voxel_m;
   out.truncated = !(dynamic_fits && static_fits);
   out.voxel_m = static_voxel_m;

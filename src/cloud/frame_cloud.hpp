@@ -80,6 +80,10 @@ struct VoxelScratch {
   // pixel_count entries: the dynamic samples from the front, the static ones
   // from the back (both in scan order when read toward the middle).
   Span<Sample> samples;
+  // The coarsening step at which the last build's dynamic [0] and static [1]
+  // samples fitted: this build's guess, where the pass itself is the trial
+  // (a wrong guess costs time only, never changes the cloud).
+  int fitted_step[2] = {0, 0};
   void reserve(Arena& arena, size_t cloud_capacity, size_t pixel_count);
   // The front of cells a table of at most cell_limit cells uses: at most half
   // full (3/4 when cells is smaller), so a small cloud's probes and its

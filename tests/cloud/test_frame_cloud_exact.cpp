@@ -5,6 +5,8 @@
 // the region of interest, with holes and out-of-range depth, row padding.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -134,6 +136,10 @@ struct Coverage {
   int whole = 0;
 };
 
+void compare_with_reference(const FrameCloud& cloud, const DepthView& depth, const std::vector<PixelLabel>& labels,
+                            const Tables& tables, const Vec3f* roi, const CloudSettings& settings, size_t capacity,
+                            Coverage& coverage);
+
 // Builds the cloud both ways and requires every field bit-identical.
 void check_against_reference(const DepthView& depth, const std::vector<PixelLabel>& labels, const Tables& tables,
                              const Vec3f* roi, const CloudSettings& settings, size_t capacity, Coverage& coverage) {
@@ -153,6 +159,13 @@ void check_against_reference(const DepthView& depth, const std::vector<PixelLabe
                     CloudSettings{}, scratch, cloud);
   build_frame_cloud(depth, Span<const PixelLabel>(labels.data(), labels.size()), tables.rays, tables.depth, roi,
                     settings, scratch, cloud);
+  compare_with_reference(cloud, depth, labels, tables, roi, settings, capacity, coverage);
+}
+
+// Requires cloud (built with these inputs) bit-identical to the reference.
+void compare_with_reference(const FrameCloud& cloud, const DepthView& depth, const std::vector<PixelLabel>& labels,
+                            const Tables& tables, const Vec3f* roi, const CloudSettings& settings, size_t capacity,
+                            Coverage& coverage) {
   const artseg::test::ReferenceCloud expected =
       artseg::test::reference_frame_cloud(depth, labels, tables.rays, roi, settings, capacity);
   REQUIRE(cloud.count == expected.positions_m.size());
@@ -240,6 +253,66 @@ TEST_CASE("build_frame_cloud: scratch too small for the image gives an empty, tr
   CHECK(cloud.count == 0);
   CHECK(cloud.truncated);
   CHECK(cloud.tree.size() == 0);
+}
+
+TEST_CASE("one scratch over builds that fit at other coarsening steps gives the reference's clouds") {
+  // The scratch remembers the step where the last build fitted and tries
+  // that edge first: builds whose edge grows and shrinks from one to the next
+  // (voxels and regions in a shuffled order) check that the guess never
+  // changes a cloud.
+  LabelSettings range;
+  const Tables tables(range);
+  const size_t pixels = static_cast<size_t>(kW * kH);
+  const Vec3f hand = tables.rays.point(static_cast<size_t>(50 * kW + 68), 1.6f);
+  Coverage coverage;
+  int step_changes = 0;
+  for (const size_t capacity : {size_t{600}, size_t{160}, size_t{40}}) {
+    Arena measure;
+    FrameCloud cloud;
+    VoxelScratch scratch;
+    cloud.reserve(measure, capacity);
+    scratch.reserve(measure, capacity, pixels);
+    std::vector<unsigned char> memory(measure.high_water());
+    Arena arena(memory.data(), memory.size());
+    cloud.reserve(arena, capacity);
+    scratch.reserve(arena, capacity, pixels);
+    struct Build {
+      uint64_t seed;
+      float voxel_m;
+      bool with_roi;
+    };
+    std::vector<Build> builds;
+    for (uint64_t seed = 4; seed <= 5; ++seed) {
+      for (const float voxel_m : {0.004f, 0.01f, 0.02f, 0.04f, 0.08f}) {
+        for (const bool with_roi : {false, true}) builds.push_back({seed, voxel_m, with_roi});
+      }
+    }
+    std::shuffle(builds.begin(), builds.end(), std::mt19937_64(capacity));
+    for (int round = 0; round < 2; ++round) {
+      for (const Build& b : builds) {
+        const Images images(b.seed);
+        std::vector<PixelLabel> labels(pixels);
+        std::vector<uint8_t> label_scratch(pixels);
+        label_pixels(images.frame_view(), images.background_view(), images.person_view(), tables.depth, range,
+                     Span<uint8_t>(label_scratch.data(), pixels), Span<PixelLabel>(labels.data(), pixels));
+        CloudSettings settings;
+        settings.voxel_m = b.voxel_m;
+        settings.roi_radius_m = 0.4f;
+        const Vec3f* roi = b.with_roi ? &hand : nullptr;
+        const int steps_before[2] = {scratch.fitted_step[0], scratch.fitted_step[1]};
+        INFO("capacity " << capacity << " seed " << b.seed << " voxel " << b.voxel_m << " roi " << b.with_roi);
+        build_frame_cloud(images.frame_view(), Span<const PixelLabel>(labels.data(), pixels), tables.rays,
+                          tables.depth, roi, settings, scratch, cloud);
+        compare_with_reference(cloud, images.frame_view(), labels, tables, roi, settings, capacity, coverage);
+        if (scratch.fitted_step[0] != steps_before[0] || scratch.fitted_step[1] != steps_before[1]) ++step_changes;
+      }
+    }
+  }
+  CHECK(coverage.dynamic_coarsened > 0);
+  CHECK(coverage.static_coarsened > 0);
+  CHECK(coverage.truncated > 0);
+  CHECK(coverage.whole > 0);
+  CHECK(step_changes > 10);  // the guess was often wrong, both ways
 }
 
 TEST_CASE("the depth table, table labels and table normals equal the direct conversions") {
