@@ -12,7 +12,7 @@ size_t select_attached_clusters(const cloud::FrameCloud& reference, Span<const E
       std::max(settings.tolerance_m, settings.tolerance_voxels * static_cast<double>(reference.voxel_m)));
   const auto attach2 = static_cast<float>(settings.attach_distance_m * settings.attach_distance_m);
   for (size_t k = 0; k < n; ++k) scratch.cluster_of[k] = -1;
-  size_t kept = 0;
+  size_t kept = 0, fragments = 0;
   int32_t next_cluster = 0;
   for (size_t seed = 0; seed < n; ++seed) {
     if (flags[seed] == 0 || scratch.cluster_of[seed] >= 0) continue;
@@ -37,11 +37,17 @@ size_t select_attached_clusters(const cloud::FrameCloud& reference, Span<const E
     }
     // queue[0, tail) holds this cluster's points.
     const bool keep = attached && tail >= settings.min_points;
-    for (size_t k = 0; k < tail; ++k) flags[scratch.queue[k]] = keep ? 2 : 0;
+    // 3: an attached fragment, kept only when no cluster is (see the header).
+    const bool fragment =
+        !keep && attached && settings.min_fragment_points > 0 && tail >= settings.min_fragment_points;
+    const uint8_t mark = keep ? 2 : (fragment ? 3 : 0);
+    for (size_t k = 0; k < tail; ++k) flags[scratch.queue[k]] = mark;
     if (keep) kept += tail;
+    if (fragment) fragments += tail;
   }
-  for (size_t k = 0; k < n; ++k) flags[k] = flags[k] == 2 ? 1 : 0;
-  return kept;
+  const bool use_fragments = kept == 0 && fragments >= settings.min_points;
+  for (size_t k = 0; k < n; ++k) flags[k] = (flags[k] == 2 || (use_fragments && flags[k] == 3)) ? 1 : 0;
+  return use_fragments ? fragments : kept;
 }
 
 }  // namespace artseg::segment

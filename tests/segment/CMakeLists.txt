@@ -1,1 +1,1 @@
-artseg_add_test(test_segment test_axis_band_growth.cpp test_segmentation.cpp test_vacated_growth.cpp test_hidden_growth.cpp test_part_mask.cpp test_candidates_pruned.cpp test_projected_fill.cpp test_mask_state.cpp test_consistent_growth.cpp test_surface_growth.cpp)
+artseg_add_test(test_segment test_axis_band_growth.cpp test_segmentation.cpp test_vacated_growth.cpp test_hidden_growth.cpp test_part_mask.cpp test_candidates_pruned.cpp test_projected_fill.cpp test_mask_state.cpp test_consistent_growth.cpp test_surface_growth.cpp test_cluster_fragments.cpp)
