@@ -1,1 +1,1 @@
-target_sources(artseg_objects PRIVATE estimator.cpp settings.cpp)
+target_sources(artseg_objects PRIVATE estimator.cpp settings.cpp type_check.cpp)

@@ -286,6 +286,7 @@ artseg_status Estimator::push_frame(const uint16_t* depth, size_t stride_px, con
       store_frame(slot, depth, stride_px, person_mask, mask_stride);
     }
     slot.frame_index = frame_index;
+    slot.mask_given = person_mask != nullptr;
     slot.hand = hand;
     build_cloud(view, frame_person, &hand_m, slot.cloud);
     slot.query_count = cloud::select_queries(slot.cloud, settings_.query_voxel_m, voxels_, slot.queries);
@@ -450,8 +451,12 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   align::IcpReport report;
   align::continue_alignment(frame_span, joint, settings_.icp, pairs_, 0, decide_at, report, &hand_joint);
   result.type_confidence = track.type_confidence;
+  bool every_frame_masked = true;
+  for (int f = 0; f < used_count; ++f) {
+    every_frame_masked = every_frame_masked && slots_[static_cast<size_t>(used[static_cast<size_t>(f)])].mask_given;
+  }
   geometry::Joint other;
-  if (track.type_confidence <= settings_.type_depth_check_max_confidence &&
+  if (depth_checks_type(track.joint.type, track.type_confidence, every_frame_masked, settings_.type_check) &&
       alternative_joint(track, fit_points_.data(), n_hand, other)) {
     // fit_states_ is free scratch now: reuse it for the other joint's states.
     fit::initial_states(fit_points_.data(), n_hand, other, fit_states_.data());

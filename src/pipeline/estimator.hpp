@@ -60,6 +60,7 @@ class Estimator {
     Span<uint16_t> depth;       // width * height, stride = width
     Span<uint8_t> person_bits;  // one bit per pixel
     bool has_person_mask = false;
+    bool mask_given = false;  // the caller pushed the frame with a person mask (not the proxy)
     cloud::FrameCloud cloud;
     Span<uint32_t> queries;
     size_t query_count = 0;

@@ -57,7 +57,7 @@ EstimatorSettings make_settings(const artseg_config_t& c) {
   s.max_queries_per_frame = c.max_queries_per_frame;
   s.max_frame_records = c.max_frame_records;
   s.query_voxel_m = static_cast<float>(c.query_voxel_m);
-  s.type_depth_check_max_confidence = c.type_depth_check_max_confidence;
+  s.type_check.max_confidence = c.type_depth_check_max_confidence;
   s.type_revolute_cost_ratio = c.type_revolute_cost_ratio;
   s.hand_jump_gate_m = c.hand_jump_gate_m;
   s.revolute_min_radius_m = c.revolute_min_radius_m;

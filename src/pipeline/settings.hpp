@@ -2,6 +2,7 @@
 #pragma once
 
 #include "align/icp.hpp"
+#include "pipeline/type_check.hpp"
 #include "artseg/artseg.h"
 #include "cloud/frame_cloud.hpp"
 #include "refine/refine.hpp"
@@ -45,7 +46,7 @@ struct EstimatorSettings {
   size_t max_queries_per_frame = 256;
   size_t max_frame_records = 4096;
   float query_voxel_m = 0.05f;
-  double type_depth_check_max_confidence = 1.0;
+  TypeCheckSettings type_check;  // when the depth checks the hand track's type (see type_check.hpp)
   double type_revolute_cost_ratio = 0.9;
   double hand_jump_gate_m = 0.3;
   double revolute_min_radius_m = 0.03;
