@@ -247,7 +247,11 @@ typedef struct artseg_config_t {
    * confidence of 0.99, while the mean alignment cost can tie: it counts only
    * the pairs within the gate, so a hypothesis that explains the static scene
    * near the hand and leaves the part unmatched can cost as little as the true
-   * one (an oven door, typed prismatic with the check always on). Range [0.5, 1]. */
+   * one (an oven door, typed prismatic with the check always on). Range [0.5, 1].
+   * When a frame in the alignment was pushed without a person mask, a revolute
+   * hand track is not checked: the person's arm follows the hand like a
+   * translation and made revolute parts prismatic (a prismatic track is still
+   * checked). */
   double type_depth_check_max_confidence;
   double type_revolute_cost_ratio;
   /* A hand farther than this from the median of the last accepted hands is
