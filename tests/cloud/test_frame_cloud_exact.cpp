@@ -129,6 +129,25 @@ bool same_bits(const T* a, const T* b, size_t n) {
   return n == 0 || std::memcmp(a, b, n * sizeof(T)) == 0;
 }
 
+// A cloud and its voxel scratch reserved in one arena that a measuring pass
+// sized exactly (the estimator's way: measure, then place).
+struct ArenaCloud {
+  std::vector<unsigned char> memory;
+  FrameCloud cloud;
+  VoxelScratch scratch;
+  bool exhausted = false;
+  ArenaCloud(size_t capacity, size_t pixels) {
+    Arena measure;
+    cloud.reserve(measure, capacity);
+    scratch.reserve(measure, capacity, pixels);
+    memory.resize(measure.high_water());
+    Arena arena(memory.data(), memory.size());
+    cloud.reserve(arena, capacity);
+    scratch.reserve(arena, capacity, pixels);
+    exhausted = arena.exhausted();
+  }
+};
+
 struct Coverage {
   int dynamic_coarsened = 0;
   int static_coarsened = 0;
@@ -144,16 +163,10 @@ void compare_with_reference(const FrameCloud& cloud, const DepthView& depth, con
 void check_against_reference(const DepthView& depth, const std::vector<PixelLabel>& labels, const Tables& tables,
                              const Vec3f* roi, const CloudSettings& settings, size_t capacity, Coverage& coverage) {
   const size_t pixels = static_cast<size_t>(kW * kH);
-  Arena measure;
-  FrameCloud cloud;
-  VoxelScratch scratch;
-  cloud.reserve(measure, capacity);
-  scratch.reserve(measure, capacity, pixels);
-  std::vector<unsigned char> memory(measure.high_water());
-  Arena arena(memory.data(), memory.size());
-  cloud.reserve(arena, capacity);
-  scratch.reserve(arena, capacity, pixels);
-  REQUIRE_FALSE(arena.exhausted());
+  ArenaCloud placed(capacity, pixels);
+  REQUIRE_FALSE(placed.exhausted);
+  FrameCloud& cloud = placed.cloud;
+  VoxelScratch& scratch = placed.scratch;
   // Stale scratch from an earlier, different build must not leak in.
   build_frame_cloud(depth, Span<const PixelLabel>(labels.data(), labels.size()), tables.rays, tables.depth, nullptr,
                     CloudSettings{}, scratch, cloud);
@@ -239,15 +252,9 @@ TEST_CASE("build_frame_cloud: scratch too small for the image gives an empty, tr
   const Tables tables(range);
   const Images images(7);
   std::vector<PixelLabel> labels(static_cast<size_t>(kW * kH), PixelLabel::kStatic);
-  Arena measure;
-  FrameCloud cloud;
-  VoxelScratch scratch;
-  cloud.reserve(measure, 100);
-  scratch.reserve(measure, 100, 10);
-  std::vector<unsigned char> memory(measure.high_water());
-  Arena arena(memory.data(), memory.size());
-  cloud.reserve(arena, 100);
-  scratch.reserve(arena, 100, 10);
+  ArenaCloud placed(100, 10);
+  FrameCloud& cloud = placed.cloud;
+  VoxelScratch& scratch = placed.scratch;
   build_frame_cloud(images.frame_view(), Span<const PixelLabel>(labels.data(), labels.size()), tables.rays,
                     tables.depth, nullptr, CloudSettings{}, scratch, cloud);
   CHECK(cloud.count == 0);
@@ -267,15 +274,10 @@ TEST_CASE("one scratch over builds that fit at other coarsening steps gives the 
   Coverage coverage;
   int step_changes = 0;
   for (const size_t capacity : {size_t{600}, size_t{160}, size_t{40}}) {
-    Arena measure;
-    FrameCloud cloud;
-    VoxelScratch scratch;
-    cloud.reserve(measure, capacity);
-    scratch.reserve(measure, capacity, pixels);
-    std::vector<unsigned char> memory(measure.high_water());
-    Arena arena(memory.data(), memory.size());
-    cloud.reserve(arena, capacity);
-    scratch.reserve(arena, capacity, pixels);
+    ArenaCloud placed(capacity, pixels);
+    REQUIRE_FALSE(placed.exhausted);
+    FrameCloud& cloud = placed.cloud;
+    VoxelScratch& scratch = placed.scratch;
     struct Build {
       uint64_t seed;
       float voxel_m;
