@@ -6,6 +6,7 @@
 
 #include "bench/cpu_clock.hpp"
 #include "bench/heap_counter.hpp"
+#include "bench/push_order.hpp"
 #include "io/pinhole_camera.hpp"
 
 namespace artseg::bench {
@@ -34,7 +35,7 @@ CoreRun run_core(const LoadedWorkload& workload, const CoreRunOptions& options) 
   const bool collect_estimate = options.instrument == CoreRunOptions::Instrument::kEstimate;
   if (collect_push) CALLGRIND_TOGGLE_COLLECT;
   for (size_t k = 0; k < pushes; ++k) {
-    const PushFrame& f = workload.frames[ping_pong_index(k, frames)];
+    const PushFrame& f = workload.frames[pushed_frame_index(k, pushes, frames)];
     const bool with_mask = options.person_masks && !f.person_mask.empty();
     const uint64_t before = heap_counts().allocations;
     const double start = now_ms();
@@ -61,7 +62,7 @@ CoreRun run_core(const LoadedWorkload& workload, const CoreRunOptions& options) 
       double state = 0.0;
       artseg_frame_state(estimator, k, &state);
       if (artseg_frame_mask(estimator, k, mask.data(), width) == ARTSEG_ERR_FRAME_NOT_BUFFERED) {
-        const PushFrame& f = workload.frames[ping_pong_index(k, frames)];
+        const PushFrame& f = workload.frames[pushed_frame_index(k, pushes, frames)];
         const bool with_mask = options.person_masks && !f.person_mask.empty();
         artseg_mask_from_depth(estimator, f.depth.data(), width, with_mask ? f.person_mask.data() : nullptr,
                                width, state, mask.data(), width);

@@ -65,11 +65,4 @@ LoadedWorkload load_workload(const std::string& dir, const WorkloadSpec& spec) {
   return w;
 }
 
-size_t ping_pong_index(size_t k, size_t frame_count) {
-  if (frame_count < 2) return 0;
-  const size_t period = 2 * (frame_count - 1);
-  const size_t phase = k % period;
-  return phase < frame_count ? phase : period - phase;
-}
-
 }  // namespace artseg::bench

@@ -46,8 +46,4 @@ struct LoadedWorkload {
 
 LoadedWorkload load_workload(const std::string& dir, const WorkloadSpec& spec);
 
-// The frame pushed as number k of a longer run: the recording played forward,
-// backward, forward... (the motion stays continuous).
-size_t ping_pong_index(size_t k, size_t frame_count);
-
 }  // namespace artseg::bench
