@@ -61,12 +61,27 @@ size_t fill_unmeasured_part(const geometry::PinholeCamera& camera, const cloud::
       }
     }
   };
+  // Whether a pixel within person_occluder_px of (u, v) measured a point in
+  // front of depth z_m by more than the static threshold (an occluder).
+  const auto occluder_beside = [&](int u, int v, float z_m) {
+    const int r = settings.person_occluder_px;
+    if (r < 0) return true;
+    const auto threshold_m =
+        static_cast<float>(cloud::static_threshold_m(z_m, range.static_min_threshold_m, range.static_sigma_factor));
+    for (int nv = std::max(v - r, 0); nv <= std::min(v + r, h - 1); ++nv) {
+      for (int nu = std::max(u - r, 0); nu <= std::min(u + r, w - 1); ++nu) {
+        const float z_seen_m = cloud::depth_or_zero_m(depth.at(nu, nv), depth.unit_m, range);
+        if (z_seen_m > 0.0f && z_seen_m < z_m - threshold_m) return true;
+      }
+    }
+    return false;
+  };
   // Pass 1: the covered pixels without depth (none, or beyond the labels'
   // range: depth_or_zero_m, as the rim pass and the labels read it), not
-  // under the person mask.
-  for_each_splat_pixel([&](int u, int v, size_t pixel, float) {
+  // under the person mask beside an occluder.
+  for_each_splat_pixel([&](int u, int v, size_t pixel, float z_m) {
     if (mask[pixel] != 0 || cloud::depth_or_zero_m(depth.at(u, v), depth.unit_m, range) > 0.0f) return;
-    if (person.present() && person.at(u, v)) return;
+    if (person.present() && person.at(u, v) && occluder_beside(u, v, z_m)) return;
     mask[pixel] = kPredicted;
   });
   // Pass 2, the rim: a covered pixel next to (4-neighbourhood) one neither on

@@ -5,8 +5,8 @@
 // frame by the frame's state, T(J, m_f) (Eq. 1-3), and splatted into the
 // image, predict where the part is; a pixel the prediction covers that has no
 // depth (nothing measured contradicts it) is taken as the part, unless the
-// person mask covers it (the hand and the arm stand in front of the part),
-// or it lies on the prediction's rim next to a pixel that sees past the part
+// person mask covers it and a pixel beside it measured something in front of
+// the part (the hand and the arm stand in front of the part), or it lies on the prediction's rim next to a pixel that sees past the part
 // (the sensor drops the depth at the part's silhouette too, where the room
 // behind is the first hit). Pixels with depth are left to part_mask() and
 // grow_mask_over_hidden().
@@ -41,6 +41,19 @@ struct ProjectedFillSettings {
   // IoU median is 0.807 at radius 0.71 (lids and ovens gain 0.005-0.02), but
   // door_far_above_azure loses 0.005 (its free edge against the room).
   bool drop_rim = true;
+  // A covered pixel under the person mask is taken when no pixel within
+  // person_occluder_px of it (the square around it) measured a point in
+  // front of the covering point by more than the static threshold: the hand
+  // and the arm in front of the part are measured, while the person mask (a
+  // segmenter's guess, grown twice over) also covers the part's unmeasured
+  // strip beside the hand when it turns edge-on (lid_chest_above_kinect take
+  // 0, frame 11: 362 of its 753 missed pixels). -1: never under the person
+  // mask. The catalog's IoU, takes 0 / 1000: -1 lid_chest 0.877 / 0.886,
+  // lid_toybox 0.889 / 0.892; 0 (the pixel alone) lids +0.006..0.012 but the
+  // doors -0.005..-0.013 (the arm's own unmeasured silhouette); 1 lids
+  // +0.002..0.008, door_far -0.001, no other scene moves; 2 lids +0.002..0.005;
+  // 5 as -1.
+  int person_occluder_px = 1;
 };
 
 // mask: the frame's part mask (255 = part, 0 = not), grown in place; returns

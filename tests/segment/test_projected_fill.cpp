@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -117,29 +118,69 @@ TEST_CASE("projected fill: the edge-on panel's pixels without depth are taken, t
   CHECK(ring_taken * 50 <= ring_pixels);
 }
 
-TEST_CASE("projected fill: pixels with depth, already on the part or under the person mask are left alone") {
-  const EdgeOnDoor d;
+TEST_CASE("projected fill: under the person mask only pixels with no occluder beside them are taken") {
+  EdgeOnDoor d;
   const auto pixels = d.part.size();
-  std::vector<uint8_t> mask(pixels, 0);
-  // The person mask covers the panel's upper half (the hand in front of it).
-  const int w = d.scene.camera.width;
+  const int w = d.scene.camera.width, h = d.scene.camera.height;
+  // The person mask covers the panel's upper half. In its upper rows (v < 50)
+  // the hand stands in front of the panel, measured at 1.5 m on every second
+  // column of the panel's pixels (a hand's pixels the sensor did measure),
+  // the others unmeasured as before.
   std::vector<uint8_t> person(pixels, 0);
-  for (size_t k = 0; k < pixels; ++k) person[k] = (static_cast<int>(k) / w) < 72 ? 255 : 0;
-  const artseg::cloud::MaskView person_view{person.data(), w, d.scene.camera.height, static_cast<size_t>(w)};
-  d.fill(mask, person_view);
-  size_t lower_part = 0, lower_taken = 0;
   for (size_t k = 0; k < pixels; ++k) {
-    if (person[k] != 0) {
-      CHECK(mask[k] == 0);
+    const int u = static_cast<int>(k) % w, v = static_cast<int>(k) / w;
+    person[k] = v < 72 ? 255 : 0;
+    if (v < 50 && d.part[k] != 0 && u % 2 == 0) d.frame_mm[k] = 1500;
+  }
+  const artseg::cloud::MaskView person_view{person.data(), w, h, static_cast<size_t>(w)};
+  const auto occluder_within_1px = [&](size_t k) {
+    const int u = static_cast<int>(k) % w, v = static_cast<int>(k) / w;
+    for (int nv = std::max(v - 1, 0); nv <= std::min(v + 1, h - 1); ++nv) {
+      for (int nu = std::max(u - 1, 0); nu <= std::min(u + 1, w - 1); ++nu) {
+        if (d.frame_mm[static_cast<size_t>(nv * w + nu)] == 1500) return true;
+      }
+    }
+    return false;
+  };
+  std::vector<uint8_t> mask(pixels, 0);
+  d.fill(mask, person_view);
+  size_t hand_side = 0, free_part = 0, free_taken = 0, lower_part = 0, lower_taken = 0;
+  for (size_t k = 0; k < pixels; ++k) {
+    if (d.frame_mm[k] != 0) {
+      CHECK(mask[k] == 0);  // measured: left to part_mask()
+    } else if (person[k] != 0 && occluder_within_1px(k)) {
+      ++hand_side;
+      CHECK(mask[k] == 0);  // the hand is in front here
+    } else if (person[k] != 0 && d.part[k] != 0) {
+      ++free_part;
+      free_taken += mask[k] != 0 ? 1u : 0u;
     } else if (d.part[k] != 0) {
       ++lower_part;
       lower_taken += mask[k] != 0 ? 1u : 0u;
     }
   }
+  CHECK(hand_side > 30);
+  CHECK(free_part > 30);
   CHECK(lower_part > 50);
+  CHECK(free_taken >= free_part * 90 / 100);
   CHECK(lower_taken >= lower_part * 90 / 100);
   // A second fill adds nothing: every pixel it could take is taken.
   CHECK(d.fill(mask, person_view) == 0);
+
+  // person_occluder_px = -1: nothing under the person mask is taken.
+  ProjectedFillSettings never;
+  never.person_occluder_px = -1;
+  std::vector<uint8_t> strict(pixels, 0);
+  d.fill(strict, person_view, never);
+  size_t strict_lower = 0;
+  for (size_t k = 0; k < pixels; ++k) {
+    if (person[k] != 0) CHECK(strict[k] == 0);
+    if (person[k] == 0 && strict[k] != 0) ++strict_lower;
+  }
+  // Below the person mask the strict rule takes no more: its untaken pixels
+  // without depth make a rim for the lower half's first row (312 of 324 here).
+  CHECK(strict_lower <= lower_taken);
+  CHECK(strict_lower * 10 >= lower_taken * 9);
 }
 
 TEST_CASE("projected fill: off, the mask is unchanged") {
