@@ -1,6 +1,7 @@
 // artseg_bench: the estimator's speed and memory on rendered catalog recordings
 // (issue 5). One thread. `artseg_bench --help` lists the options; the README's
 // Performance section shows the command and the latest table.
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -113,8 +114,15 @@ int run(const Options& o) {
       for (const char* sweep : {"frames", "voxel", "resolution"}) {
         Series push{"push_frame ms per frame", {}, {}, 0x1f77b4};
         Series estimate{"estimate ms", {}, {}, 0xd62728};
+        // Drawn in the order of x (the voxel sweep's point counts need not
+        // fall as the voxel grows: the cloud's capacity coarsens it).
+        std::vector<ScalingPoint> points;
         for (const ScalingPoint& p : scaling) {
-          if (p.sweep != sweep) continue;
+          if (p.sweep == sweep) points.push_back(p);
+        }
+        std::stable_sort(points.begin(), points.end(),
+                         [](const ScalingPoint& a, const ScalingPoint& b) { return a.x < b.x; });
+        for (const ScalingPoint& p : points) {
           push.x.push_back(p.x);
           push.y.push_back(p.push_ms_per_frame);
           estimate.x.push_back(p.x);
