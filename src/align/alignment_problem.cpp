@@ -3,6 +3,11 @@
 #include <array>
 #include <cstddef>
 #include <cstring>
+#include <utility>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace artseg::align {
 
@@ -24,8 +29,81 @@ struct GroupTerms {
   const Eigen::Matrix3d& rotation;
 };
 
-// x . y summed left to right, as Eigen sums a 3-vector's dot product.
-inline double dot3(const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; }
+// J's columns padded with zeros to an even count, stored by rows, so that two
+// columns' entries of a row are adjacent (one SSE2 lane pair).
+template <size_t kPadded>
+using RowJacobian = Eigen::Matrix<double, 3, static_cast<int>(kPadded), Eigen::RowMajor>;
+
+// Column u of j dotted with x, summed left to right as Eigen sums a
+// 3-vector's dot product.
+template <size_t kPadded>
+inline double column_dot(const RowJacobian<kPadded>& j, size_t u, const double* x) {
+  const auto col = static_cast<Eigen::Index>(u);
+  return j(0, col) * x[0] + j(1, col) * x[1] + j(2, col) * x[2];
+}
+
+// Columns u and v of j dotted, in the same order.
+template <size_t kPadded>
+inline double columns_dot(const RowJacobian<kPadded>& j, size_t u, size_t v) {
+  const auto cu = static_cast<Eigen::Index>(u);
+  const auto cv = static_cast<Eigen::Index>(v);
+  return j(0, cu) * j(0, cv) + j(1, cu) * j(1, cv) + j(2, cu) * j(2, cv);
+}
+
+// jn = J^T n, every entry summed as column_dot sums it (with SSE2 two columns
+// at a time: the same IEEE products and sums lane by lane, so the same bits;
+// the build has -ffp-contract=off).
+template <size_t kPadded>
+inline void transpose_times(const RowJacobian<kPadded>& j, const double* n, double (&jn)[kPadded]) {
+#if defined(__SSE2__)
+  const __m128d n0 = _mm_set1_pd(n[0]);
+  const __m128d n1 = _mm_set1_pd(n[1]);
+  const __m128d n2 = _mm_set1_pd(n[2]);
+  const double* row = j.data();
+  for (size_t u = 0; u < kPadded; u += 2) {
+    const __m128d sum01 = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(row + u), n0),
+                                     _mm_mul_pd(_mm_loadu_pd(row + kPadded + u), n1));
+    _mm_store_pd(jn + u, _mm_add_pd(sum01, _mm_mul_pd(_mm_loadu_pd(row + 2 * kPadded + u), n2)));
+  }
+#else
+  for (size_t u = 0; u < kPadded; ++u) jn[u] = column_dot<kPadded>(j, u, n);
+#endif
+}
+
+// Row kRow of one point-to-plane pair's h += (w jn) jn^T, for v >= kRow. With
+// SSE2 two v at a time from kRow rounded down to even (the extra entry, left
+// of the diagonal, is never read): the same products and sums lane by lane.
+template <size_t kRow, size_t kPadded>
+inline void add_plane_row(const double (&jn)[kPadded], double w, double (&h_row)[kPadded]) {
+  const double w_jn = w * jn[kRow];
+#if defined(__SSE2__)
+  const __m128d w_jn2 = _mm_set1_pd(w_jn);
+  for (size_t v = kRow & ~size_t{1}; v < kPadded; v += 2) {
+    _mm_store_pd(h_row + v, _mm_add_pd(_mm_load_pd(h_row + v), _mm_mul_pd(w_jn2, _mm_load_pd(jn + v))));
+  }
+#else
+  for (size_t v = kRow; v < kPadded; ++v) h_row[v] += w_jn * jn[v];
+#endif
+}
+
+// One point-to-plane pair's terms, jn = J^T n (its padding included) and
+// s = n . r: g[u] += (w jn[u]) s and h[u][v] += (w jn[u]) jn[v] for v >= u,
+// the rows unrolled (kRow...).
+template <size_t kSize, size_t kPadded, size_t... kRow>
+inline void add_plane_pair(const double (&jn)[kPadded], double w, double s, double (&h)[kSize][kPadded],
+                           double (&g)[kPadded], std::index_sequence<kRow...>) {
+#if defined(__SSE2__)
+  const __m128d w2 = _mm_set1_pd(w);
+  const __m128d s2 = _mm_set1_pd(s);
+  for (size_t u = 0; u < kPadded; u += 2) {
+    const __m128d w_jn = _mm_mul_pd(w2, _mm_load_pd(jn + u));
+    _mm_store_pd(g + u, _mm_add_pd(_mm_load_pd(g + u), _mm_mul_pd(w_jn, s2)));
+  }
+#else
+  for (size_t u = 0; u < kPadded; ++u) g[u] += (w * jn[u]) * s;
+#endif
+  (add_plane_row<kRow, kPadded>(jn, w, h[kRow]), ...);
+}
 
 // The upper triangle of J^T W J and J^T W r over the pairs, for the first
 // kUsed Jacobian columns (the others are zero): the arithmetic of the general
@@ -33,18 +111,22 @@ inline double dot3(const double* x, const double* y) { return x[0] * y[0] + x[1]
 // kConstant: A1 = A2 = A3 = 0 (a prismatic joint: y = p + m t, whose
 // Jacobian does not depend on p), so every pair's J is A0 and is not formed
 // (A0 + d_x 0 + d_y 0 + d_z 0 has A0's bits; a -0 entry may become +0, which
-// leaves every product sum the same).
+// leaves every product sum the same). J is held by rows with its columns
+// padded to an even count (zeros; RowJacobian): the sums go two lanes at a
+// time, and the padded entries of h and g are never read.
 template <int kUsed, bool kConstant>
 void accumulate_pairs(const GroupTerms& group, Span<const Correspondence> pairs, const solve::RobustLoss& loss,
                       solve::Linearization& lin, Mat66& hessian, Vec6& gradient) {
-  using MatJ = Eigen::Matrix<double, 3, kUsed>;
-  const MatJ a0 = group.a[0].leftCols<kUsed>();
-  const MatJ a1 = group.a[1].leftCols<kUsed>();
-  const MatJ a2 = group.a[2].leftCols<kUsed>();
-  const MatJ a3 = group.a[3].leftCols<kUsed>();
   constexpr auto kSize = static_cast<size_t>(kUsed);
-  double h[kSize][kSize] = {};
-  double g[kSize] = {};
+  constexpr size_t kPadded = (kSize + 1) / 2 * 2;
+  using MatJ = RowJacobian<kPadded>;
+  MatJ a0 = MatJ::Zero(), a1 = MatJ::Zero(), a2 = MatJ::Zero(), a3 = MatJ::Zero();
+  a0.template leftCols<kUsed>() = group.a[0].leftCols<kUsed>();
+  a1.template leftCols<kUsed>() = group.a[1].leftCols<kUsed>();
+  a2.template leftCols<kUsed>() = group.a[2].leftCols<kUsed>();
+  a3.template leftCols<kUsed>() = group.a[3].leftCols<kUsed>();
+  alignas(16) double h[kSize][kPadded] = {};
+  alignas(16) double g[kPadded] = {};
   for (const Correspondence& c : pairs) {
     const Vec3 d = c.p_a_m.cast<double>() - group.p0;
     MatJ j_at_p;
@@ -55,25 +137,21 @@ void accumulate_pairs(const GroupTerms& group, Span<const Correspondence> pairs,
     if (c.normal_b.squaredNorm() > 0.5f) {
       const Vec3 n = c.normal_b.cast<double>();
       const double s = n.dot(r);
-      double jn[kSize];
-      for (int u = 0; u < kUsed; ++u) jn[u] = dot3(j.col(u).data(), n.data());
+      alignas(16) double jn[kPadded];
+      transpose_times<kPadded>(j, n.data(), jn);
       const double w = lin.add_robust_cost(s * s, loss, weight);
-      for (int u = 0; u < kUsed; ++u) {
-        const double w_jn = w * jn[u];
-        g[u] += w_jn * s;
-        for (int v = u; v < kUsed; ++v) h[u][v] += w_jn * jn[v];
-      }
+      add_plane_pair(jn, w, s, h, g, std::make_index_sequence<kSize>());
     } else {
       const double w = lin.add_robust_cost(r.squaredNorm(), loss, weight);
-      for (int u = 0; u < kUsed; ++u) {
-        g[u] += w * dot3(j.col(u).data(), r.data());
-        for (int v = u; v < kUsed; ++v) h[u][v] += w * dot3(j.col(u).data(), j.col(v).data());
+      for (size_t u = 0; u < kSize; ++u) {
+        g[u] += w * column_dot<kPadded>(j, u, r.data());
+        for (size_t v = u; v < kSize; ++v) h[u][v] += w * columns_dot<kPadded>(j, u, v);
       }
     }
   }
-  for (int u = 0; u < kUsed; ++u) {
-    gradient(u) = g[u];
-    for (int v = u; v < kUsed; ++v) hessian(u, v) = h[u][v];
+  for (size_t u = 0; u < kSize; ++u) {
+    gradient(static_cast<Eigen::Index>(u)) = g[u];
+    for (size_t v = u; v < kSize; ++v) hessian(static_cast<Eigen::Index>(u), static_cast<Eigen::Index>(v)) = h[u][v];
   }
 }
 
