@@ -29,6 +29,32 @@ struct GroupTerms {
   const Eigen::Matrix3d& rotation;
 };
 
+// r = moved0 + rotation d - q, the pair's residual, with the bits of Eigen's
+// `group.moved0 + group.rotation * d - q.cast<double>()`, which Eigen does not
+// inline here (a call per pair). Eigen 3.4 with SSE2 evaluates rows 0 and 1
+// as one packet summed over the columns in order and row 2 by its scalar
+// reduction, which adds the last two products first; elsewhere (no SSE2, or
+// AVX's wider packets) the expression itself. tests/align/
+// test_alignment_problem.cpp compares the normal equations with a loop that
+// uses the expression, bit for bit.
+inline Vec3 pair_residual(const GroupTerms& group, const Vec3& d, const Eigen::Vector3f& q) {
+#if defined(__SSE2__) && !defined(__AVX__)
+  const double* rotation = group.rotation.data();  // column-major
+  const __m128d rows01 = _mm_add_pd(
+      _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(rotation), _mm_set1_pd(d.x())),
+                 _mm_mul_pd(_mm_loadu_pd(rotation + 3), _mm_set1_pd(d.y()))),
+      _mm_mul_pd(_mm_loadu_pd(rotation + 6), _mm_set1_pd(d.z())));
+  const double row2 = rotation[2] * d.x() + (rotation[5] * d.y() + rotation[8] * d.z());
+  const __m128d q01 = _mm_set_pd(static_cast<double>(q.y()), static_cast<double>(q.x()));
+  Vec3 r;
+  _mm_storeu_pd(r.data(), _mm_sub_pd(_mm_add_pd(_mm_loadu_pd(group.moved0.data()), rows01), q01));
+  r.z() = (group.moved0.z() + row2) - static_cast<double>(q.z());
+  return r;
+#else
+  return group.moved0 + group.rotation * d - q.cast<double>();
+#endif
+}
+
 // J's columns padded with zeros to an even count, stored by rows, so that two
 // columns' entries of a row are adjacent (one SSE2 lane pair).
 template <size_t kPadded>
@@ -132,7 +158,7 @@ void accumulate_pairs(const GroupTerms& group, Span<const Correspondence> pairs,
     MatJ j_at_p;
     if constexpr (!kConstant) j_at_p = a0 + d.x() * a1 + d.y() * a2 + d.z() * a3;
     const MatJ& j = kConstant ? a0 : j_at_p;
-    const Vec3 r = group.moved0 + group.rotation * d - c.q_b_m.cast<double>();
+    const Vec3 r = pair_residual(group, d, c.q_b_m);
     const double weight = static_cast<double>(c.weight);
     if (c.normal_b.squaredNorm() > 0.5f) {
       const Vec3 n = c.normal_b.cast<double>();
