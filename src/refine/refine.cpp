@@ -94,9 +94,31 @@ size_t geometric_pairs(Span<const cloud::FrameCloud* const> frames, Span<const u
 
 }  // namespace
 
+Eigen::Vector3d face_normal(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
+                            const Eigen::Vector3d& side, double trim_dot) {
+  const auto turned = [&](size_t k) {
+    const Eigen::Vector3d normal = reference.normals[k].cast<double>();
+    return normal.dot(side) < 0.0 ? Eigen::Vector3d(-normal) : normal;
+  };
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (size_t k = 0; k < reference.count; ++k) {
+    if (part_flags[k] != 0) mean += turned(k);
+  }
+  if (mean.norm() <= 0.0) return side;
+  mean.normalize();
+  Eigen::Vector3d trimmed = Eigen::Vector3d::Zero();
+  for (size_t k = 0; k < reference.count; ++k) {
+    if (part_flags[k] == 0) continue;
+    const Eigen::Vector3d normal = turned(k);
+    if (normal.dot(mean) >= trim_dot) trimmed += normal;
+  }
+  return trimmed.norm() > 0.0 ? Eigen::Vector3d(trimmed.normalized()) : mean;
+}
+
 size_t weak_direction_pairs(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
-                            const align::JointEstimate& estimate, double min_information, double weight,
+                            const align::JointEstimate& estimate, const RefineSettings& settings,
                             Span<align::Correspondence> out) {
+  const double weight = settings.weak_direction_weight;
   if (estimate.joint.type != geometry::JointType::kPrismatic || weight <= 0.0) return 0;
   const Eigen::Vector3d d = estimate.joint.direction.normalized();
   // The information the segmented faces give on the direction across d: the
@@ -115,20 +137,24 @@ size_t weak_direction_pairs(const cloud::FrameCloud& reference, Span<const uint8
   if (n == 0) return 0;
   information /= static_cast<double>(n);
   centroid /= static_cast<double>(n);
+  // The direction the held axes hold: a face pushed along its normal moves
+  // along that normal; anything else where the estimate has it.
+  const Eigen::Vector3d face = face_normal(reference, part_flags, d, settings.face_normal_trim_dot);
+  const Eigen::Vector3d held = face.dot(d) >= settings.face_normal_min_dot ? face : d;
   const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - d * d.transpose();
   // Its eigenvectors: d itself (eigenvalue 0, skipped) and two across it.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(projector * information * projector);
   size_t count = 0;
   for (int e = 0; e < 3; ++e) {
     const Eigen::Vector3d axis = eigen.eigenvectors().col(e);
-    if (std::abs(axis.dot(d)) > 0.5 || eigen.eigenvalues()(e) >= min_information) continue;
-    // A weak axis: the motion along it is held at zero (residual s_f axis . d'
-    // for the direction d' being solved; zero at the estimate it started from).
+    if (std::abs(axis.dot(d)) > 0.5 || eigen.eigenvalues()(e) >= settings.weak_direction_information) continue;
+    // A weak axis: the motion along it is held (residual s_f axis . (d' - held)
+    // for the direction d' being solved).
     for (int f = 1; f < estimate.frame_count; ++f) {
       if (count == out.size()) return count;
       align::Correspondence& c = out[count++];
       c.p_a_m = centroid.cast<float>();
-      c.q_b_m = (centroid + estimate.states_m_or_rad[static_cast<size_t>(f)] * d).cast<float>();
+      c.q_b_m = (centroid + estimate.states_m_or_rad[static_cast<size_t>(f)] * held).cast<float>();
       c.normal_b = axis.cast<float>();
       c.weight = static_cast<float>(weight);
       c.frame_a = 0;
@@ -187,8 +213,7 @@ align::IcpReport refine_joint(Span<const cloud::FrameCloud* const> frames, Span<
   // The hand pairs and the held axes do not depend on the estimate: made once, at the front.
   size_t hand_count = hand_pairs(hands, settings.lambda, pair_buffer);
   if (settings.lambda <= 0.0) {  // without the hand term nothing else measures the weak axes
-    hand_count += weak_direction_pairs(*frames[0], part_flags, estimate, settings.weak_direction_information,
-                                       settings.weak_direction_weight,
+    hand_count += weak_direction_pairs(*frames[0], part_flags, estimate, settings,
                                        Span<align::Correspondence>(pair_buffer.data() + hand_count,
                                                                    pair_buffer.size() - hand_count));
   }

@@ -47,6 +47,29 @@ struct RefineSettings {
   // along its normal.
   double weak_direction_information = 0.1;
   double weak_direction_weight = 1.0;  // per frame and held axis; a point's pair weighs 1/n
+  // Where a held axis is held: when the segmented faces' normal (see
+  // face_normal_trim_dot) is within acos(face_normal_min_dot) of d, the part
+  // is a face pushed along its own normal (a drawer's front) and the held axes
+  // take that normal's components; otherwise the estimate's. Why: the
+  // estimate's components across d are what the alignment made of the edges
+  // and the few side points, and on the catalog's drawers they were 1-7 deg
+  // off on takes 0 and 3000 whatever the alignment was given (with the true
+  // part masks as its only queries: 1-15 deg), while the front's normal,
+  // measured by its hundreds of points, was within 1 deg. A sliding door's
+  // normal is across d (80-86 deg): its axis stays held where the estimate had it.
+  // OFF by default (above 1: never): it assumes the part moves along its
+  // face's normal, and the constructed flush drawer of tests/pipeline (moving
+  // 5.7 deg off its front's normal, noise-free) then ends 5.7 deg off, where the
+  // alignment had it within 2 deg. On (0.94 = cos 20 deg) the catalog's worst
+  // direction error fell from 7.25 / 3.11 deg to 2.21 / 2.01 deg (takes 0 / 1000,
+  // drawers 0.06-0.54 deg); see the ddir10 report. What it lacks: a test of
+  // whether the alignment measured the components across d (its uncertainty).
+  double face_normal_min_dot = 2.0;
+  // The faces' normal: the mean of the segmented points' normals (each turned
+  // to d's side), then the mean of those within acos(face_normal_trim_dot) of
+  // it (the edges' and corners' normals, tilted by the depth's mixed pixels,
+  // left out: with them the drawers' fronts came out 1-4 deg off).
+  double face_normal_trim_dot = 0.99;  // cos 8 deg
 };
 
 // The hand of one alignment frame (frame 0, the background, has none).
@@ -60,11 +83,20 @@ struct FrameHand {
 // on each axis across d that the segmented reference points (part_flags != 0)
 // measure weakly (mean squared normal component along it < min_information):
 // per frame f, a point-to-plane pair whose residual is s_f times the
-// direction's component along that axis, zero at the given estimate. Returns
-// how many were written (none for a revolute estimate or weight <= 0).
+// direction's component along that axis, zero at the given estimate, or at the
+// points' face normal when that is within acos(face_normal_min_dot) of d (see
+// RefineSettings; min_information is weak_direction_information, the weight
+// weak_direction_weight). Returns how many were written (none for a revolute
+// estimate or weight <= 0).
 size_t weak_direction_pairs(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
-                            const align::JointEstimate& estimate, double min_information, double weight,
+                            const align::JointEstimate& estimate, const RefineSettings& settings,
                             Span<align::Correspondence> out);
+
+// The normal of the segmented points' faces, turned to `side`: the mean of
+// their normals turned to side, then the mean of those within
+// acos(trim_dot) of it. `side` itself when no point has a normal.
+Eigen::Vector3d face_normal(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
+                            const Eigen::Vector3d& side, double trim_dot);
 
 // Appends the hand pairs (loss group 1) to out; returns how many.
 size_t hand_pairs(Span<const FrameHand> hands, double lambda, Span<align::Correspondence> out);

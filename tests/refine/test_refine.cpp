@@ -63,10 +63,12 @@ struct FlatDrawer {
     return e;
   }
 
-  double refined_error_deg(double lambda) {
+  // face_normal_min_dot > 1: the held axes are held where the estimate has them.
+  double refined_error_deg(double lambda, double face_normal_min_dot = 2.0) {
     JointEstimate e = tilted_start(10.0);
     RefineSettings settings;
     settings.lambda = lambda;
+    settings.face_normal_min_dot = face_normal_min_dot;
     settings.point_to_plane = true;
     std::vector<artseg::align::Correspondence> buffer(100000);
     refine_joint(Span<const artseg::cloud::FrameCloud* const>(views.data(), views.size()),
@@ -110,44 +112,117 @@ TEST_CASE("a drawer front measures neither axis across its direction: both are h
   FlatDrawer scene;
   std::vector<artseg::align::Correspondence> out(1000);
   const Span<const uint8_t> flags(scene.flags.data(), scene.flags.size());
+  RefineSettings settings;
   const JointEstimate pulled = scene.tilted_start(0.0);
-  const size_t n = weak_direction_pairs(scene.clouds[0].cloud, flags, pulled, 0.1, 1.0,
+  const size_t n = weak_direction_pairs(scene.clouds[0].cloud, flags, pulled, settings,
                                         Span<artseg::align::Correspondence>(out.data(), out.size()));
   CHECK(n == 2 * 5);  // two axes, frames 1..5
   for (size_t k = 0; k < n; ++k) {
     const Vec3 r = pulled.motion_b_from_a(0, out[k].frame_b).apply(out[k].p_a_m.cast<double>()) -
                    out[k].q_b_m.cast<double>();
     CHECK(std::abs(out[k].normal_b.cast<double>().dot(pulled.joint.direction)) < 1e-6);  // across d
-    CHECK(std::abs(out[k].normal_b.cast<double>().dot(r)) < 1e-6);  // zero at the estimate
+    CHECK(std::abs(out[k].normal_b.cast<double>().dot(r)) < 1e-6);  // zero at the estimate (= the normal)
   }
   // The same face sliding sideways (a sliding door): its normal measures the
   // axis along it; only the other axis is held.
   JointEstimate sliding = pulled;
   sliding.joint = Joint::prismatic(Vec3(1.0, 0.0, 0.0));
-  const size_t m = weak_direction_pairs(scene.clouds[0].cloud, flags, sliding, 0.1, 1.0,
+  const size_t m = weak_direction_pairs(scene.clouds[0].cloud, flags, sliding, settings,
                                         Span<artseg::align::Correspondence>(out.data(), out.size()));
   CHECK(m == 5);
   for (size_t k = 0; k < m; ++k) CHECK(std::abs(out[k].normal_b.z()) < 1e-6);
   // A revolute estimate or no weight: nothing.
   JointEstimate door = pulled;
   door.joint = Joint::revolute(Vec3(0.0, 1.0, 0.0), Vec3(0.0, 0.0, 2.0));
-  CHECK(weak_direction_pairs(scene.clouds[0].cloud, flags, door, 0.1, 1.0,
+  CHECK(weak_direction_pairs(scene.clouds[0].cloud, flags, door, settings,
                              Span<artseg::align::Correspondence>(out.data(), out.size())) == 0);
-  CHECK(weak_direction_pairs(scene.clouds[0].cloud, flags, pulled, 0.1, 0.0,
+  RefineSettings no_weight;
+  no_weight.weak_direction_weight = 0.0;
+  CHECK(weak_direction_pairs(scene.clouds[0].cloud, flags, pulled, no_weight,
                              Span<artseg::align::Correspondence>(out.data(), out.size())) == 0);
 }
 
-TEST_CASE("without the hand term the refinement keeps the direction on the axes the front does not measure") {
+TEST_CASE("a front's held axes hold its normal's direction, not the estimate's, within the limit") {
+  FlatDrawer scene;  // the front's normal is the true direction
+  std::vector<artseg::align::Correspondence> out(1000);
+  const Span<const uint8_t> flags(scene.flags.data(), scene.flags.size());
+  RefineSettings settings;
+  settings.face_normal_min_dot = std::cos(20.0 * M_PI / 180.0);  // on (off by default)
+  const JointEstimate tilted = scene.tilted_start(5.0);
+  const size_t n = weak_direction_pairs(scene.clouds[0].cloud, flags, tilted, settings,
+                                        Span<artseg::align::Correspondence>(out.data(), out.size()));
+  REQUIRE(n == 2 * 5);
+  JointEstimate at_normal = tilted;
+  at_normal.joint = scene.truth;
+  double at_estimate = 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    const auto residual = [&](const JointEstimate& e) {
+      return out[k].normal_b.cast<double>().dot(e.motion_b_from_a(0, out[k].frame_b).apply(out[k].p_a_m.cast<double>()) -
+                                                out[k].q_b_m.cast<double>());
+    };
+    CHECK(std::abs(residual(at_normal)) < 1e-5);  // zero at the face's normal
+    at_estimate = std::max(at_estimate, std::abs(residual(tilted)));
+  }
+  CHECK(at_estimate > 0.01);  // 5 deg over the last frame's 0.18 m: 1.6 cm
+  // Beyond the limit (a face sliding obliquely, say) the estimate's components are held.
+  settings.face_normal_min_dot = std::cos(4.0 * M_PI / 180.0);
+  const size_t m = weak_direction_pairs(scene.clouds[0].cloud, flags, tilted, settings,
+                                        Span<artseg::align::Correspondence>(out.data(), out.size()));
+  REQUIRE(m == 2 * 5);
+  for (size_t k = 0; k < m; ++k) {
+    const Vec3 r = tilted.motion_b_from_a(0, out[k].frame_b).apply(out[k].p_a_m.cast<double>()) -
+                   out[k].q_b_m.cast<double>();
+    CHECK(std::abs(out[k].normal_b.cast<double>().dot(r)) < 1e-6);
+  }
+}
+
+TEST_CASE("the faces' normal leaves the edges' tilted normals out and turns every normal to one side") {
+  artseg::test::OwnedCloud cloud;
+  const Vec3f front(0.0f, 0.0f, -1.0f);
+  const Vec3f edge = Vec3f(0.7071f, 0.0f, -0.7071f);  // mixed pixels along one edge
+  for (int k = 0; k < 200; ++k) {
+    const Vec3f p(0.01f * static_cast<float>(k % 20), 0.01f * static_cast<float>(k / 20), 2.0f);
+    cloud.add(p, (k % 2 == 0) ? front : Vec3f(-front), true);  // either sign
+  }
+  for (int k = 0; k < 40; ++k) cloud.add(Vec3f(0.2f, 0.005f * static_cast<float>(k), 2.0f), edge, true);
+  cloud.add(Vec3f(0.5f, 0.5f, 2.0f), Vec3f(1.0f, 0.0f, 0.0f), false);  // not segmented
+  cloud.finish(0.01f);
+  std::vector<uint8_t> flags(cloud.positions.size(), 1);
+  flags.back() = 0;
+  const Span<const uint8_t> span(flags.data(), flags.size());
+  const Vec3 side(0.0, 0.1, -1.0);
+  const Vec3 trimmed = face_normal(cloud.cloud, span, side, 0.99);
+  CHECK(angle_deg(trimmed, front.cast<double>()) < 1e-3);
+  CHECK(trimmed.dot(side) > 0.0);
+  const Vec3 plain = face_normal(cloud.cloud, span, side, -1.0);  // no trimming: the plain mean
+  CHECK(angle_deg(plain, front.cast<double>()) > 5.0);
+  // Nothing segmented: the side given.
+  std::vector<uint8_t> none(flags.size(), 0);
+  CHECK(angle_deg(face_normal(cloud.cloud, Span<const uint8_t>(none.data(), none.size()), side, 0.99), side) < 1e-9);
+}
+
+TEST_CASE("without the hand term the refinement turns a front's direction to its normal, within the limit only") {
   FlatDrawer scene;
-  JointEstimate e = scene.tilted_start(3.0);
-  const Vec3 start = e.joint.direction;
   RefineSettings settings;
   settings.lambda = 0.0;
   settings.point_to_plane = true;
+  settings.face_normal_min_dot = std::cos(20.0 * M_PI / 180.0);  // on (off by default)
   std::vector<artseg::align::Correspondence> buffer(100000);
-  refine_joint(Span<const artseg::cloud::FrameCloud* const>(scene.views.data(), scene.views.size()),
-               Span<const uint8_t>(scene.flags.data(), scene.flags.size()),
-               Span<const FrameHand>(scene.hands.data(), scene.hands.size()), settings, e,
-               Span<artseg::align::Correspondence>(buffer.data(), buffer.size()));
-  CHECK(angle_deg(e.joint.direction, start) < 0.1);
+  const auto refined = [&](JointEstimate e) {
+    refine_joint(Span<const artseg::cloud::FrameCloud* const>(scene.views.data(), scene.views.size()),
+                 Span<const uint8_t>(scene.flags.data(), scene.flags.size()),
+                 Span<const FrameHand>(scene.hands.data(), scene.hands.size()), settings, e,
+                 Span<artseg::align::Correspondence>(buffer.data(), buffer.size()));
+    return e.joint.direction;
+  };
+  const Vec3 near = refined(scene.tilted_start(5.0));
+  INFO("5 deg start: " << angle_deg(near, scene.truth.direction) << " deg from the normal");
+  CHECK(angle_deg(near, scene.truth.direction) < 0.2);
+  // 30 deg off the normal, beyond the limit: what the refinement gives with the
+  // held axes held at the estimate (the edges move it a little, not to the normal).
+  const Vec3 beyond = refined(scene.tilted_start(30.0));
+  settings.face_normal_min_dot = 2.0;
+  const Vec3 held_at_estimate = refined(scene.tilted_start(30.0));
+  CHECK(angle_deg(beyond, held_at_estimate) < 1e-9);
+  CHECK(angle_deg(beyond, scene.truth.direction) > 10.0);
 }
