@@ -11,6 +11,7 @@
 #include "align/icp.hpp"
 #include "cloud/labels.hpp"
 #include "cloud/queries.hpp"
+#include "pipeline/segment_start.hpp"
 #include "segment/candidates.hpp"
 #include "segment/clustering.hpp"
 #include "segment/mask_state.hpp"
@@ -446,6 +447,8 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     return start.joint.type == geometry::JointType::kPrismatic ? &start : nullptr;
   };
   const align::JointEstimate* pairs_seen_under = seen_under(hand_joint);
+  // What the winning joint's alignment started from (the segmentation may start over from it).
+  const align::JointEstimate* alignment_start = &hand_joint;
   // An ambiguous type is decided once both joints are through the schedule's
   // local iterations (pairs with the reference and adjacent frames); only the
   // winner goes on to the all-pairs iterations, which cost the most.
@@ -493,6 +496,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
       joint = other_joint;
       report = other_report;
       pairs_seen_under = seen_under(other_start);
+      alignment_start = &other_start;
       result.type_confidence = 0.5 + 0.5 * (1.0 - track.type_confidence);  // overruled
     }
   }
@@ -504,7 +508,9 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   // Stage 5: segmentation, then stage 6: two refinement rounds.
   const Span<const cloud::FrameCloud* const> cloud_span(clouds.data(), static_cast<size_t>(frame_count));
   stage_start = clock_.now();
-  size_t segmented = segment_pass(settings_.candidates_first, joint, cloud_span);
+  size_t segmented = segment_or_start_over(
+      joint, *alignment_start, settings_.segment_start_over,
+      [&](const align::JointEstimate& e) { return segment_pass(settings_.candidates_first, e, cloud_span); });
   result.timing.segmentation_ms += elapsed_ms(clock_, stage_start);
   std::array<refine::FrameHand, align::kMaxAlignFrames> hands{};
   for (int f = 1; f < frame_count; ++f) {

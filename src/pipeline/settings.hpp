@@ -56,6 +56,10 @@ struct EstimatorSettings {
   // segmentation (they cannot tell the part from the static scene).
   double segment_min_state_m = 0.01;
   double segment_min_state_rad = 0.035;  // 2 degrees
+  // When the aligned joint segments nothing, segment from the hand track's
+  // joint instead (see segment_start.hpp; measured without person masks:
+  // take 0 8 -> 13 of 15 scenes solved, take 1000 10 -> 15).
+  bool segment_start_over = true;
 };
 
 // config must have passed artseg_config_validate.
