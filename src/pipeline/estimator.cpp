@@ -705,6 +705,8 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
                      settings_.cloud.labels, background_cloud_, part_flags_.first(background_cloud_.count),
                      solution_.part_box, T_ref_frame, static_cast<float>(settings_.candidates.tau_m),
                      settings_.part_mask, pixel_scratch_);
+  segment::take_swept_interior(view, labels, rays_, settings_.cloud.labels, background_cloud_, part_flags,
+                               solution_.part_box, solution_.joint.joint, settings_.swept_interior, pixel_scratch_);
   segment::grow_mask_over_surface(view, labels, rays_, settings_.cloud.labels, background_cloud_, part_flags,
                                   solution_.part_box, T_ref_frame, static_cast<float>(settings_.candidates.tau_m),
                                   settings_.part_mask, settings_.surface_growth, pixel_scratch_, background);

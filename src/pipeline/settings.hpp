@@ -15,6 +15,7 @@
 #include "segment/part_mask.hpp"
 #include "segment/projected_fill.hpp"
 #include "segment/surface_growth.hpp"
+#include "segment/swept_interior.hpp"
 #include "segment/vacated_growth.hpp"
 #include "track/hand_track.hpp"
 #include "track/person_proxy.hpp"
@@ -34,6 +35,7 @@ struct EstimatorSettings {
   segment::AxisBandSettings axis_band;  // after it: a hinged part's strip along its axis
   segment::ConsistentGrowSettings consistent;  // after it: a turning part's surface that lands on itself
   segment::PartMaskSettings part_mask;  // each frame's mask: the points that lie on the part, moved back
+  segment::SweptInteriorSettings swept_interior;  // ... over a pulled drawer's inside, seen through its opening
   segment::SurfaceGrowSettings surface_growth;  // ... over its seen surface the segmentation left out
   segment::HiddenGrowSettings hidden_growth;  // each frame's mask over the faces the reference never saw
   segment::MaskStateSettings mask_state;  // the state each frame's mask is drawn at

@@ -21,7 +21,8 @@ enum class Landing { kNoVote, kLanded, kMissed };
 // with normal `moved_normal`.
 Landing landing_in(const geometry::PinholeCamera& camera, const FrameImage& image, const cloud::FrameCloud& cloud,
                    const Eigen::Vector3f& moved, const Eigen::Vector3f& moved_normal,
-                   const cloud::LabelSettings& labels, const ConsistentGrowSettings& settings, int32_t& hint) {
+                   const cloud::LabelSettings& labels, const ConsistentGrowSettings& settings, bool own_pixel,
+                   int32_t& hint) {
   ImagePixel pixel;
   if (!pixel_of(camera, image, moved, pixel)) return Landing::kNoVote;
   if (image.person_at(pixel.index)) return Landing::kNoVote;  // the person stands there
@@ -31,6 +32,11 @@ Landing landing_in(const geometry::PinholeCamera& camera, const FrameImage& imag
   const DepthNear near = depth_near(image.depth, pixel, z_m, threshold_m, labels, settings.search_px);
   if (near == DepthNear::kBeyond) return Landing::kMissed;
   if (near == DepthNear::kNone) return Landing::kNoVote;  // nearer: in front of it, no say
+  // On a surface beside its own pixel only: at the outline of what it landed
+  // near, neither for nor against (prismatic_own_pixel).
+  if (own_pixel && depth_near(image.depth, pixel, z_m, threshold_m, labels, 0) != DepthNear::kOnSurface) {
+    return Landing::kNoVote;
+  }
   // On the surface: is it the same surface (its normal)?
   const auto radius_m = static_cast<float>(std::max(threshold_m, static_cast<double>(cloud.voxel_m)));
   const cloud::Neighbor nn = cloud.tree.nearest(moved, radius_m, hint);
@@ -49,7 +55,9 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
                                    const ClusterSettings& clusters, const ConsistentGrowSettings& settings,
                                    double min_motion, ClusterScratch scratch, Span<uint8_t> flags) {
   if (!settings.enabled || visibility.camera == nullptr || frames.empty() || frames[0] == nullptr) return 0;
-  if (estimate.joint.type != geometry::JointType::kRevolute) return 0;
+  // A sliding part: only its faces that face the motion (the header's last part).
+  const bool prismatic = estimate.joint.type == geometry::JointType::kPrismatic;
+  if (prismatic && !settings.prismatic_faces) return 0;
   const cloud::FrameCloud& reference = *frames[0];
   const size_t n = reference.count;
   if (n == 0) return 0;
@@ -82,13 +90,16 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
   }
   if (part_count == 0) return 0;  // no part to grow from
   // A hinged part: only its rim, one ring of connected points the frames judge.
-  const bool hinged = static_cast<double>(at_axis) >= settings.hinged_min_fraction * static_cast<double>(part_count);
+  const bool hinged =
+      !prismatic && static_cast<double>(at_axis) >= settings.hinged_min_fraction * static_cast<double>(part_count);
   if (hinged && !settings.hinged_rim) return 0;
   const auto max_axial = static_cast<float>(settings.max_axial_m);
   const auto column_radius = static_cast<float>(settings.column_max_radius_m);
   const auto column_dot = static_cast<float>(settings.column_dot);
   const auto min_shift2 = static_cast<float>(settings.min_shift_m * settings.min_shift_m);
   const auto grazing = static_cast<float>(settings.grazing_dot);
+  const auto facing = static_cast<float>(settings.prismatic_facing_dot);
+  const bool own_pixel = prismatic && settings.prismatic_own_pixel;
   std::array<int32_t, align::kMaxAlignFrames> hints;
   hints.fill(-1);
 
@@ -96,12 +107,18 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
     const Eigen::Vector3f& p = reference.positions_m[k];
     const Eigen::Vector3f& normal = reference.normals[k];
     if (normal.squaredNorm() < 0.5f) return kRejected;  // cannot be judged
+    // A sliding part's face along the motion (a drawer's top, a sliding
+    // door's face) and the static surfaces it slides along land on
+    // themselves whatever they are: only faces that face the motion judge.
+    if (prismatic && std::abs(normal.dot(axis_direction)) < facing) return kRejected;
     const Eigen::Vector3f d = p - axis_point;
     const float along = d.dot(axis_direction);
-    if (along < along_low - max_axial || along > along_high + max_axial) return kRejected;
-    const Eigen::Vector3f radial = d - along * axis_direction;
-    const float radius = radial.norm();
-    if (radius < column_radius && std::abs(normal.dot(radial)) >= column_dot * radius) return kRejected;
+    if (!prismatic) {
+      if (along < along_low - max_axial || along > along_high + max_axial) return kRejected;
+      const Eigen::Vector3f radial = d - along * axis_direction;
+      const float radius = radial.norm();
+      if (radius < column_radius && std::abs(normal.dot(radial)) >= column_dot * radius) return kRejected;
+    }
     int landed = 0, missed = 0, shifted = 0;
     for (int f = 1; f < frame_count; ++f) {
       const auto fi = static_cast<size_t>(f);
@@ -112,16 +129,20 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
       const Eigen::Vector3f moved_normal = motions.rotation[fi] * normal;
       if (moved.normalized().dot(moved_normal) > grazing) continue;
       switch (landing_in(*visibility.camera, visibility.images[fi], *frames[fi], moved, moved_normal, labels,
-                         settings, hints[fi])) {
+                         settings, own_pixel, hints[fi])) {
         case Landing::kLanded: ++landed; break;
         case Landing::kMissed: ++missed; break;
         case Landing::kNoVote: break;
       }
     }
-    if (shifted == 0) return kNearAxis;
+    if (shifted == 0) return prismatic ? kRejected : kNearAxis;
     // A face the turn takes away from the camera (a seat's side) is seen by no
     // frame that moved it: no evidence either way.
-    if (settings.continue_unjudged && missed == 0 && landed < settings.min_landed_frames) return kUnjudged;
+    // (A sliding part's unseen neighbours are not taken: the cabinet face
+    // beside a drawer front, hidden by the hand, continues the front's plane.)
+    if (!prismatic && settings.continue_unjudged && missed == 0 && landed < settings.min_landed_frames) {
+      return kUnjudged;
+    }
     const bool consistent =
         landed >= settings.min_landed_frames &&
         static_cast<double>(missed) <= settings.max_missed_fraction * static_cast<double>(landed + missed);
@@ -131,7 +152,7 @@ size_t grow_consistent_with_motion(Span<const cloud::FrameCloud* const> frames, 
   const auto tolerance = static_cast<float>(
       std::max(clusters.tolerance_m, clusters.tolerance_voxels * static_cast<double>(reference.voxel_m)));
   const float tolerance2 = tolerance * tolerance;
-  const float reach = hinged ? tolerance : std::max(tolerance, static_cast<float>(settings.gap_m));
+  const float reach = (hinged || prismatic) ? tolerance : std::max(tolerance, static_cast<float>(settings.gap_m));
   size_t head = 0, tail = 0;
   for (size_t k = 0; k < n; ++k) {
     scratch.cluster_of[k] = flags[k] != 0 ? kTaken : kUnknown;

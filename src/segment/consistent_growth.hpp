@@ -24,8 +24,20 @@
 // legs. A coaxial column (the gas cylinder) is invariant too: a point whose
 // normal points away from the axis within column_max_radius_m of it is not
 // taken, and nothing is taken farther along the axis than max_axial_m beyond
-// the part. Only revolute joints, and only parts that turn about an axis away
+// the part. Of the revolute joints only parts that turn about an axis away
 // from them (a hinged panel only by its rim: see hinged_rim).
+//
+// A sliding part (prismatic_faces): the segmentation leaves a drawer front's
+// rim out (its voxels mix the front and the cabinet face) and the front beside
+// the hand (near the person mask its points never gather the candidate
+// frames). Moved by T(J, m_f) they land on the pulled front in the frames;
+// the cabinet face around it, moved the same way, stands in front of the
+// furniture, where the frames see through it. Only points whose normal faces
+// the motion judge (|n . t| >= prismatic_facing_dot): a surface along the
+// motion (a desk's top over its drawer, the face beside a sliding door)
+// lands on itself whatever it is. Connected points only, and only those the
+// frames judge consistent (none that no frame saw: the cabinet face hidden
+// by the hand continues the front's plane); the growth goes on from them.
 #pragma once
 
 #include <cstdint>
@@ -96,6 +108,22 @@ struct ConsistentGrowSettings {
   // camera, seen in the reference only) is taken like one at the axis: from a
   // connected part neighbour whose normal agrees with its own.
   bool continue_unjudged = true;
+  // Prismatic joints too (the header's last part): the faces facing the
+  // motion within acos(prismatic_facing_dot) (45 degrees) of it.
+  bool prismatic_faces = true;
+  double prismatic_facing_dot = 0.7;
+  // ... landed only where the moved point's own pixel is on the surface; one
+  // only within search_px of it votes neither way (the outline): the cabinet
+  // face beside a pulled front, moved with it, lands in the air next to the
+  // front's edge. The unit test's flush drawer: 252 face points taken
+  // without it (search_px 2), 74 with it, all within a pixel of the front's
+  // outline. The catalog (take0, IoU axial / far_oblique / flush_face /
+  // shallow_desk): without it 0.889 / 0.774 / 0.628 / 0.583, with it 0.883 /
+  // 0.761 / 0.619 / 0.547 and fewer false pixels around the closed front
+  // (flush_face frame 0: 155 -> 138; before the growth 39); judged at the
+  // own pixel alone (missed where it is not, by jitter) 0.835 / 0.645 /
+  // 0.592 / 0.516.
+  bool prismatic_own_pixel = true;
 };
 
 // Adds to `flags` (1 = part) the reference points (frames[0]) connected to

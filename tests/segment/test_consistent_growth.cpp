@@ -441,7 +441,7 @@ TEST_CASE("growth consistent with the motion: a door takes nothing of its wall")
   CHECK(flags == seeds);
 }
 
-TEST_CASE("growth consistent with the motion: nothing without a revolute joint, a seed or a frame that moved") {
+TEST_CASE("growth consistent with the motion: nothing without a seed, a frame that moved, or (faces off) a revolute joint") {
   const TurningScene chair = swivel_chair(Vec3(0.6, -1.8, 1.5));
   const std::vector<uint8_t> seeds = chair.seeds(kBackRest);
   {
@@ -458,7 +458,9 @@ TEST_CASE("growth consistent with the motion: nothing without a revolute joint, 
     TurningScene slid = chair;
     slid.estimate.joint = artseg::geometry::Joint::prismatic(chair.joint.direction);
     std::vector<uint8_t> flags = seeds;
-    CHECK(slid.grow(flags) == 0);
+    ConsistentGrowSettings faces_off;
+    faces_off.prismatic_faces = false;
+    CHECK(slid.grow(flags, faces_off) == 0);
     CHECK(flags == seeds);
   }
 }
@@ -502,4 +504,100 @@ TEST_CASE("growth consistent with the motion: the seat's side that the turn take
   CHECK(rim_after >= (rim_total * 9) / 10);
   CHECK(chair.count(after, kColumn).second == 0);
   CHECK(chair.count(after, kFloor).second == 0);
+}
+
+TEST_CASE("growth consistent with the motion: a pulled drawer's front rim, not the cabinet face around it") {
+  // The flush drawer pulled straight toward the camera; every surface the
+  // camera sees faces it (normal -z). The seed is the front without a 3 cm
+  // band along its outline (where the segmentation leaves a front's rim out).
+  const artseg::test::MiniScene scene = artseg::test::flush_drawer();
+  const std::vector<double> states = {0.0, 0.05, 0.1, 0.15, 0.2};
+  std::vector<std::vector<uint16_t>> depth_mm(states.size());
+  std::vector<artseg::test::OwnedCloud> clouds(states.size());
+  std::vector<bool> on_drawer;
+  for (size_t f = 0; f < states.size(); ++f) {
+    std::vector<uint8_t> part;
+    scene.render(states[f], depth_mm[f], part);
+    for (int v = 0; v < scene.camera.height; ++v) {
+      for (int u = 0; u < scene.camera.width; ++u) {
+        const size_t k = static_cast<size_t>(v * scene.camera.width + u);
+        if (depth_mm[f][k] == 0) continue;
+        clouds[f].add(scene.camera.back_project(u, v, depth_mm[f][k] * 1e-3).cast<float>(), Vec3f(0, 0, -1), false);
+        if (f == 0) on_drawer.push_back(part[k] != 0);
+      }
+    }
+    clouds[f].finish(0.01f);
+  }
+  artseg::align::JointEstimate estimate;
+  estimate.joint = scene.joint;
+  estimate.frame_count = static_cast<int>(states.size());
+  for (size_t k = 0; k < states.size(); ++k) estimate.states_m_or_rad[k] = states[k];
+  std::vector<FrameImage> images(states.size());
+  std::vector<const artseg::cloud::FrameCloud*> frames;
+  for (size_t f = 0; f < states.size(); ++f) {
+    images[f].depth = artseg::cloud::DepthView{depth_mm[f].data(), scene.camera.width, scene.camera.height,
+                                               static_cast<size_t>(scene.camera.width), 0.001};
+    frames.push_back(&clouds[f].cloud);
+  }
+  const auto grow = [&](std::vector<uint8_t>& flags, const ConsistentGrowSettings& settings) {
+    std::vector<int32_t> decided(flags.size());
+    std::vector<uint32_t> queue(flags.size());
+    return grow_consistent_with_motion(
+        Span<const artseg::cloud::FrameCloud* const>(frames.data(), frames.size()), estimate,
+        Visibility{&scene.camera, Span<const FrameImage>(images.data(), images.size())},
+        artseg::cloud::LabelSettings{}, ClusterSettings{}, settings, 0.035,
+        ClusterScratch{Span<int32_t>(decided.data(), decided.size()), Span<uint32_t>(queue.data(), queue.size())},
+        Span<uint8_t>(flags.data(), flags.size()));
+  };
+  std::vector<uint8_t> seeds(on_drawer.size(), 0);
+  size_t rim_total = 0;
+  for (size_t k = 0; k < seeds.size(); ++k) {
+    const Vec3f& p = clouds[0].positions[k];
+    const bool inner = std::abs(p.x()) <= 0.19f && std::abs(p.y()) <= 0.12f;
+    seeds[k] = on_drawer[k] && inner ? 1 : 0;
+    if (on_drawer[k] && !inner) ++rim_total;
+  }
+  REQUIRE(rim_total > 100);
+  std::vector<uint8_t> flags = seeds;
+  const size_t added = grow(flags, ConsistentGrowSettings{});
+  // The cabinet face, moved toward the camera with the front, stands in the
+  // air beside the front's outline, where the frames see the face behind it;
+  // a face point within a pixel (1.2 cm at 2 m) of the outline lands on the
+  // front's edge pixel (its pixel cannot tell), none farther out.
+  size_t rim_taken = 0, outline_taken = 0, face_taken = 0;
+  for (size_t k = 0; k < flags.size(); ++k) {
+    if (seeds[k] != 0 || flags[k] == 0) continue;
+    const Vec3f& p = clouds[0].positions[k];
+    if (on_drawer[k]) {
+      ++rim_taken;
+    } else if (std::abs(p.x()) <= 0.232f && std::abs(p.y()) <= 0.162f) {
+      ++outline_taken;
+    } else {
+      ++face_taken;
+    }
+  }
+  CAPTURE(added, rim_total, rim_taken, outline_taken, face_taken);
+  CHECK(added == rim_taken + outline_taken + face_taken);
+  CHECK(rim_taken >= (rim_total * 9) / 10);
+  CHECK(outline_taken <= rim_total / 2);
+  CHECK(face_taken == 0);
+  {
+    // Voting for a landing within search_px of the moved point's pixel, as
+    // a turning part does, takes a second ring of the face.
+    ConsistentGrowSettings beside;
+    beside.prismatic_own_pixel = false;
+    std::vector<uint8_t> wider = seeds;
+    CHECK(grow(wider, beside) > added + 50);
+  }
+  // Off, nothing is added.
+  ConsistentGrowSettings off;
+  off.prismatic_faces = false;
+  flags = seeds;
+  CHECK(grow(flags, off) == 0);
+  CHECK(flags == seeds);
+  // A motion along the face (a sliding panel): no face faces it, none judges.
+  estimate.joint = artseg::geometry::Joint::prismatic(Vec3(1, 0, 0));
+  flags = seeds;
+  CHECK(grow(flags, ConsistentGrowSettings{}) == 0);
+  CHECK(flags == seeds);
 }
