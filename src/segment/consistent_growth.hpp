@@ -117,12 +117,13 @@ struct ConsistentGrowSettings {
   // face beside a pulled front, moved with it, lands in the air next to the
   // front's edge. The unit test's flush drawer: 252 face points taken
   // without it (search_px 2), 74 with it, all within a pixel of the front's
-  // outline. The catalog (take0, IoU axial / far_oblique / flush_face /
-  // shallow_desk): without it 0.889 / 0.774 / 0.628 / 0.583, with it 0.883 /
-  // 0.761 / 0.619 / 0.547 and fewer false pixels around the closed front
-  // (flush_face frame 0: 155 -> 138; before the growth 39); judged at the
-  // own pixel alone (missed where it is not, by jitter) 0.835 / 0.645 /
-  // 0.592 / 0.516.
+  // outline. The catalog (IoU axial / far_oblique / flush_face /
+  // shallow_desk, take0; take1000): without it 0.889 / 0.773 / 0.623 / 0.564;
+  // 0.881 / 0.768 / 0.640 / 0.563, with it 0.883 / 0.761 / 0.619 / 0.547;
+  // 0.882 / 0.766 / 0.636 / 0.557: kept for fewer false pixels of the static
+  // face (flush_face frame 0: 155 -> 138; before the growth 39). Judged at
+  // the own pixel alone (missed where it is not, by jitter), take0: 0.835 /
+  // 0.645 / 0.592 / 0.516.
   bool prismatic_own_pixel = true;
 };
 
