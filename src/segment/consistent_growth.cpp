@@ -29,12 +29,13 @@ Landing landing_in(const geometry::PinholeCamera& camera, const FrameImage& imag
   const double z_m = static_cast<double>(moved.z());
   const double threshold_m =
       cloud::static_threshold_m(z_m, labels.static_min_threshold_m, labels.static_sigma_factor);
-  const DepthNear near = depth_near(image.depth, pixel, z_m, threshold_m, labels, settings.search_px);
+  const DepthNearAt seen = depth_near_at(image.depth, pixel, z_m, threshold_m, labels, settings.search_px);
+  const DepthNear near = seen.near;
   if (near == DepthNear::kBeyond) return Landing::kMissed;
   if (near == DepthNear::kNone) return Landing::kNoVote;  // nearer: in front of it, no say
   // On a surface beside its own pixel only: at the outline of what it landed
   // near, neither for nor against (prismatic_own_pixel).
-  if (own_pixel && depth_near(image.depth, pixel, z_m, threshold_m, labels, 0) != DepthNear::kOnSurface) {
+  if (own_pixel && !seen.centre_on_surface) {
     return Landing::kNoVote;
   }
   // On the surface: is it the same surface (its normal)?

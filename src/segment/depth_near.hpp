@@ -17,8 +17,17 @@ enum class DepthNear {
   kBeyond,     // not on a surface, and the centre pixel measured farther than z_m + threshold_m
 };
 
-inline DepthNear depth_near(const cloud::DepthView& depth, const ImagePixel& pixel, double z_m, double threshold_m,
-                            const cloud::LabelSettings& labels, int search_px) {
+// The window's verdict and, in the same pass, whether the centre pixel
+// itself measured the surface (a point on a surface beside its own pixel
+// only lies at the outline of what it landed near).
+struct DepthNearAt {
+  DepthNear near = DepthNear::kNone;
+  bool centre_on_surface = false;
+};
+
+inline DepthNearAt depth_near_at(const cloud::DepthView& depth, const ImagePixel& pixel, double z_m,
+                                 double threshold_m, const cloud::LabelSettings& labels, int search_px) {
+  DepthNearAt result;
   bool beyond = false;
   for (int dv = -search_px; dv <= search_px; ++dv) {
     for (int du = -search_px; du <= search_px; ++du) {
@@ -26,11 +35,22 @@ inline DepthNear depth_near(const cloud::DepthView& depth, const ImagePixel& pix
       const float depth_m = cloud::depth_or_zero_m(depth.at(pixel.u + du, pixel.v + dv), depth.unit_m, labels);
       if (depth_m <= 0.0f) continue;
       const double difference_m = static_cast<double>(depth_m) - z_m;
-      if (std::abs(difference_m) <= threshold_m) return DepthNear::kOnSurface;
-      if (du == 0 && dv == 0) beyond = difference_m > threshold_m;
+      const bool centre = du == 0 && dv == 0;
+      if (std::abs(difference_m) <= threshold_m) {
+        result.near = DepthNear::kOnSurface;
+        if (centre) result.centre_on_surface = true;
+      } else if (centre) {
+        beyond = difference_m > threshold_m;
+      }
     }
   }
-  return beyond ? DepthNear::kBeyond : DepthNear::kNone;
+  if (result.near != DepthNear::kOnSurface && beyond) result.near = DepthNear::kBeyond;
+  return result;
+}
+
+inline DepthNear depth_near(const cloud::DepthView& depth, const ImagePixel& pixel, double z_m, double threshold_m,
+                            const cloud::LabelSettings& labels, int search_px) {
+  return depth_near_at(depth, pixel, z_m, threshold_m, labels, search_px).near;
 }
 
 }  // namespace artseg::segment

@@ -247,6 +247,26 @@ TurningScene chair_with_armrest(const Vec3& eye) {
   return s;
 }
 
+// Renders the mini scene at each of the states into depth_mm and calls
+// visit(f, p, on_part) for every pixel of frame f that measured
+// something: p its point (camera frame, metres), on_part whether it is the part.
+template <typename Visit>
+void render_frames(const artseg::test::MiniScene& scene, const std::vector<double>& states,
+                   std::vector<std::vector<uint16_t>>& depth_mm, const Visit& visit) {
+  depth_mm.assign(states.size(), {});
+  for (size_t f = 0; f < states.size(); ++f) {
+    std::vector<uint8_t> part;
+    scene.render(states[f], depth_mm[f], part);
+    for (int v = 0; v < scene.camera.height; ++v) {
+      for (int u = 0; u < scene.camera.width; ++u) {
+        const size_t k = static_cast<size_t>(v * scene.camera.width + u);
+        if (depth_mm[f][k] == 0) continue;
+        visit(f, scene.camera.back_project(u, v, depth_mm[f][k] * 1e-3), part[k] != 0);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 TEST_CASE("growth consistent with the motion: across a gap to an armrest, not to the floor") {
@@ -337,25 +357,18 @@ TEST_CASE("growth consistent with the motion: the coaxial column is bounded by i
 TEST_CASE("growth consistent with the motion: a door takes nothing of its wall") {
   artseg::test::MiniScene scene = artseg::test::cabinet_door();
   const std::vector<double> states = {0.0, 0.3, 0.6, 0.9, 1.2};
-  std::vector<std::vector<uint16_t>> depth_mm(states.size());
+  std::vector<std::vector<uint16_t>> depth_mm;
   std::vector<artseg::test::OwnedCloud> clouds(states.size()), turned(states.size());
   std::vector<bool> on_door;
+  render_frames(scene, states, depth_mm, [&](size_t f, const Vec3& p, bool on_part) {
+    // Box faces seen from the camera: the door, carcass and wall face it.
+    clouds[f].add(p.cast<float>(), Vec3f(0, 0, -1), false);
+    // The same with the door's normal turned by its state.
+    const Vec3 door_normal = artseg::geometry::joint_motion(scene.joint, states[f]).rotation * Vec3(0, 0, -1);
+    turned[f].add(p.cast<float>(), on_part ? door_normal.cast<float>() : Vec3f(0, 0, -1), false);
+    if (f == 0) on_door.push_back(on_part);
+  });
   for (size_t f = 0; f < states.size(); ++f) {
-    std::vector<uint8_t> part;
-    scene.render(states[f], depth_mm[f], part);
-    for (int v = 0; v < scene.camera.height; ++v) {
-      for (int u = 0; u < scene.camera.width; ++u) {
-        const size_t k = static_cast<size_t>(v * scene.camera.width + u);
-        if (depth_mm[f][k] == 0) continue;
-        const Vec3 p = scene.camera.back_project(u, v, depth_mm[f][k] * 1e-3);
-        // Box faces seen from the camera: the door, carcass and wall face it.
-        clouds[f].add(p.cast<float>(), Vec3f(0, 0, -1), false);
-        // The same with the door's normal turned by its state.
-        const Vec3 door_normal = artseg::geometry::joint_motion(scene.joint, states[f]).rotation * Vec3(0, 0, -1);
-        turned[f].add(p.cast<float>(), part[k] != 0 ? door_normal.cast<float>() : Vec3f(0, 0, -1), false);
-        if (f == 0) on_door.push_back(part[k] != 0);
-      }
-    }
     clouds[f].finish(0.01f);
     turned[f].finish(0.01f);
   }
@@ -512,22 +525,14 @@ TEST_CASE("growth consistent with the motion: a pulled drawer's front rim, not t
   // band along its outline (where the segmentation leaves a front's rim out).
   const artseg::test::MiniScene scene = artseg::test::flush_drawer();
   const std::vector<double> states = {0.0, 0.05, 0.1, 0.15, 0.2};
-  std::vector<std::vector<uint16_t>> depth_mm(states.size());
+  std::vector<std::vector<uint16_t>> depth_mm;
   std::vector<artseg::test::OwnedCloud> clouds(states.size());
   std::vector<bool> on_drawer;
-  for (size_t f = 0; f < states.size(); ++f) {
-    std::vector<uint8_t> part;
-    scene.render(states[f], depth_mm[f], part);
-    for (int v = 0; v < scene.camera.height; ++v) {
-      for (int u = 0; u < scene.camera.width; ++u) {
-        const size_t k = static_cast<size_t>(v * scene.camera.width + u);
-        if (depth_mm[f][k] == 0) continue;
-        clouds[f].add(scene.camera.back_project(u, v, depth_mm[f][k] * 1e-3).cast<float>(), Vec3f(0, 0, -1), false);
-        if (f == 0) on_drawer.push_back(part[k] != 0);
-      }
-    }
-    clouds[f].finish(0.01f);
-  }
+  render_frames(scene, states, depth_mm, [&](size_t f, const Vec3& p, bool on_part) {
+    clouds[f].add(p.cast<float>(), Vec3f(0, 0, -1), false);
+    if (f == 0) on_drawer.push_back(on_part);
+  });
+  for (auto& cloud : clouds) cloud.finish(0.01f);
   artseg::align::JointEstimate estimate;
   estimate.joint = scene.joint;
   estimate.frame_count = static_cast<int>(states.size());
