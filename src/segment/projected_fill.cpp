@@ -13,6 +13,7 @@ namespace {
 constexpr uint8_t kPart = 255;
 constexpr uint8_t kPredicted = 2;
 constexpr uint8_t kDropped = 3;
+constexpr uint8_t kCore = 4;
 
 }  // namespace
 
@@ -27,10 +28,11 @@ size_t fill_unmeasured_part(const geometry::PinholeCamera& camera, const cloud::
   const int w = depth.width, h = depth.height;
   const auto width = static_cast<size_t>(w);
   const double focal_px = std::max(camera.fx, camera.fy);
-  // Calls visit(u, v, pixel, z_m) for every pixel of every part point's
-  // splat: the pixels whose centres lie within the splat radius of the
-  // point's projection (the nearest pixel always: a far point still covers
-  // the pixel it falls in); z_m is the point's depth in the frame.
+  // Calls visit(u, v, pixel, z_m, core) for every pixel of every part
+  // point's splat: the pixels whose centres lie within the splat radius of
+  // the point's projection (the nearest pixel always: a far point still
+  // covers the pixel it falls in); z_m is the point's depth in the frame,
+  // core whether the pixel lies within rim_keep_radius_factor's radius too.
   const auto for_each_splat_pixel = [&](const auto& visit) {
     for (size_t k = 0; k < reference.count && k < part_flags.size(); ++k) {
       if (part_flags[k] == 0) continue;
@@ -51,12 +53,15 @@ size_t fill_unmeasured_part(const geometry::PinholeCamera& camera, const cloud::
       const int v0 = static_cast<int>(std::max(v_low, 0.0));
       const int v1 = static_cast<int>(std::min(v_high, static_cast<double>(h - 1)));
       const double reach2 = reach * reach;
+      const double core_px =
+          std::min(radius_px, settings.rim_keep_radius_factor * focal_px * edge_m / static_cast<double>(p.z()));
+      const double core2 = core_px * core_px;
       for (int v = v0; v <= v1; ++v) {
         const double dv = static_cast<double>(v) - centre.y();
         for (int u = u0; u <= u1; ++u) {
           const double du = static_cast<double>(u) - centre.x();
           if (du * du + dv * dv > reach2) continue;
-          visit(u, v, static_cast<size_t>(v) * width + static_cast<size_t>(u), p.z());
+          visit(u, v, static_cast<size_t>(v) * width + static_cast<size_t>(u), p.z(), du * du + dv * dv <= core2);
         }
       }
     }
@@ -79,10 +84,14 @@ size_t fill_unmeasured_part(const geometry::PinholeCamera& camera, const cloud::
   // Pass 1: the covered pixels without depth (none, or beyond the labels'
   // range: depth_or_zero_m, as the rim pass and the labels read it), not
   // under the person mask beside an occluder.
-  for_each_splat_pixel([&](int u, int v, size_t pixel, float z_m) {
-    if (mask[pixel] != 0 || cloud::depth_or_zero_m(depth.at(u, v), depth.unit_m, range) > 0.0f) return;
+  for_each_splat_pixel([&](int u, int v, size_t pixel, float z_m, bool core) {
+    if ((mask[pixel] != 0 && mask[pixel] != kPredicted) ||
+        cloud::depth_or_zero_m(depth.at(u, v), depth.unit_m, range) > 0.0f) {
+      return;
+    }
+    if (mask[pixel] == kPredicted && !core) return;
     if (person.present() && person.at(u, v) && occluder_beside(u, v, z_m)) return;
-    mask[pixel] = kPredicted;
+    mask[pixel] = core ? kCore : kPredicted;
   });
   // Pass 2, the rim: a covered pixel next to (4-neighbourhood) one neither on
   // the part nor covered that sees past the part (no depth, or depth beyond
@@ -92,7 +101,7 @@ size_t fill_unmeasured_part(const geometry::PinholeCamera& camera, const cloud::
   // be taken. A neighbour measured on the predicted surface (a part pixel the
   // mask missed) or in front of it (an occluder) does not make a rim.
   if (settings.drop_rim) {
-    for_each_splat_pixel([&](int u, int v, size_t pixel, float z_m) {
+    for_each_splat_pixel([&](int u, int v, size_t pixel, float z_m, bool) {
       if (mask[pixel] != kPredicted) return;
       const auto threshold_m = static_cast<float>(
           cloud::static_threshold_m(z_m, range.static_min_threshold_m, range.static_sigma_factor));
@@ -109,7 +118,7 @@ size_t fill_unmeasured_part(const geometry::PinholeCamera& camera, const cloud::
   }
   size_t added = 0;
   for (size_t k = 0; k < width * static_cast<size_t>(h); ++k) {
-    if (mask[k] == kPredicted) {
+    if (mask[k] == kPredicted || mask[k] == kCore) {
       mask[k] = kPart;
       ++added;
     } else if (mask[k] == kDropped) {

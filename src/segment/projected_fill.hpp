@@ -41,6 +41,20 @@ struct ProjectedFillSettings {
   // IoU median is 0.807 at radius 0.71 (lids and ovens gain 0.005-0.02), but
   // door_far_above_azure loses 0.005 (its free edge against the room).
   bool drop_rim = true;
+  // A covered pixel within rim_keep_radius_factor * fx * e / z of a part
+  // point's projection (the inner half of its splat: the voxel's own
+  // footprint) is never the rim: only what the splats reach past the points
+  // is dropped. At a lid's edge-on strip the splats reach no farther than
+  // the part, and the rim rule dropped its true outermost pixels (lid_chest
+  // take 0, frames 9 and 11: 140 and 239 of their 529 and 586 missed
+  // pixels). The catalog's IoU, takes 0 / 1000: 0 (as before) lid_chest
+  // 0.885 / 0.889, lid_toybox 0.893 / 0.897, oven_door_above 0.854 / 0.860,
+  // oven_door_oblique 0.813 / 0.840, door_far_above 0.902 / 0.905; 0.5
+  // 0.899 / 0.907, 0.903 / 0.907, 0.861 / 0.866, 0.823 / 0.851, 0.899 /
+  // 0.901 (its free edge against the room), drawer_axial +0.004 / +0.005;
+  // 0.7 takes 0: lids +0.002 / +0.001 more, door_far 0.897; no rim rule at
+  // all: door_far 0.892.
+  double rim_keep_radius_factor = 0.5;
   // A covered pixel under the person mask is taken when no pixel within
   // person_occluder_px of it (the square around it) measured a point in
   // front of the covering point by more than the static threshold: the hand

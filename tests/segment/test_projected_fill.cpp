@@ -77,6 +77,14 @@ struct EdgeOnDoor {
   }
 };
 
+// The rim rule alone, without the splats' kept core (rim_keep_radius_factor
+// 0): the tests of the rim and of the person mask drive it so.
+ProjectedFillSettings rim_only() {
+  ProjectedFillSettings settings;
+  settings.rim_keep_radius_factor = 0.0;
+  return settings;
+}
+
 }  // namespace
 
 TEST_CASE("projected fill: the edge-on panel's pixels without depth are taken, the wall's are not") {
@@ -91,7 +99,7 @@ TEST_CASE("projected fill: the edge-on panel's pixels without depth are taken, t
   REQUIRE(ring_pixels > 100);
   REQUIRE(block_pixels == 900);
   std::vector<uint8_t> mask(d.part.size(), 0);
-  const size_t added = d.fill(mask);
+  const size_t added = d.fill(mask, artseg::cloud::MaskView{}, rim_only());
   size_t part_taken = 0, ring_taken = 0, other_taken = 0;
   for (size_t k = 0; k < mask.size(); ++k) {
     CHECK((mask[k] == 0 || mask[k] == 255));
@@ -143,7 +151,7 @@ TEST_CASE("projected fill: under the person mask only pixels with no occluder be
     return false;
   };
   std::vector<uint8_t> mask(pixels, 0);
-  d.fill(mask, person_view);
+  d.fill(mask, person_view, rim_only());
   size_t hand_side = 0, free_part = 0, free_taken = 0, lower_part = 0, lower_taken = 0;
   for (size_t k = 0; k < pixels; ++k) {
     if (d.frame_mm[k] != 0) {
@@ -165,10 +173,10 @@ TEST_CASE("projected fill: under the person mask only pixels with no occluder be
   CHECK(free_taken >= free_part * 90 / 100);
   CHECK(lower_taken >= lower_part * 90 / 100);
   // A second fill adds nothing: every pixel it could take is taken.
-  CHECK(d.fill(mask, person_view) == 0);
+  CHECK(d.fill(mask, person_view, rim_only()) == 0);
 
   // person_occluder_px = -1: nothing under the person mask is taken.
-  ProjectedFillSettings never;
+  ProjectedFillSettings never = rim_only();
   never.person_occluder_px = -1;
   std::vector<uint8_t> strict(pixels, 0);
   d.fill(strict, person_view, never);
@@ -181,6 +189,53 @@ TEST_CASE("projected fill: under the person mask only pixels with no occluder be
   // without depth make a rim for the lower half's first row (312 of 324 here).
   CHECK(strict_lower <= lower_taken);
   CHECK(strict_lower * 10 >= lower_taken * 9);
+}
+
+TEST_CASE("projected fill: a covered pixel within half a voxel of a part point is never the rim") {
+  const EdgeOnDoor d;
+  const int w = d.scene.camera.width;
+  // The pixels within the kept core of a part point's splat (the settings'
+  // rim_keep_radius_factor of a voxel around its projection).
+  const ProjectedFillSettings settings;
+  REQUIRE(settings.rim_keep_radius_factor > 0.0);
+  const artseg::geometry::RigidMotion T_frame_ref = artseg::geometry::joint_motion(d.scene.joint, d.state);
+  std::vector<uint8_t> core(d.part.size(), 0);
+  const artseg::cloud::FrameCloud& reference = d.reference.cloud;
+  for (size_t k = 0; k < reference.count; ++k) {
+    if (d.flags[k] == 0) continue;
+    const Vec3 p = T_frame_ref.rotation * reference.positions_m[k].cast<double>() + T_frame_ref.translation;
+    const Eigen::Vector2d centre = d.scene.camera.project(p);
+    const double radius_px = settings.rim_keep_radius_factor * d.scene.camera.fx * reference.voxel_m / p.z();
+    for (size_t pixel = 0; pixel < core.size(); ++pixel) {
+      const double du = static_cast<double>(static_cast<int>(pixel) % w) - centre.x();
+      const double dv = static_cast<double>(static_cast<int>(pixel) / w) - centre.y();
+      if (du * du + dv * dv <= radius_px * radius_px) core[pixel] = 1;
+    }
+  }
+  std::vector<uint8_t> rim_rule(d.part.size(), 0), kept(d.part.size(), 0);
+  d.fill(rim_rule, artseg::cloud::MaskView{}, rim_only());
+  d.fill(kept, artseg::cloud::MaskView{}, settings);
+  size_t part_rim_rule = 0, part_kept = 0, ring_kept = 0, ring_pixels = 0;
+  for (size_t k = 0; k < kept.size(); ++k) {
+    CHECK((kept[k] == 0 || kept[k] == 255));
+    // It only keeps: what the rim rule takes, it takes too; what it adds lies
+    // in a splat's core.
+    if (rim_rule[k] != 0) CHECK(kept[k] != 0);
+    if (kept[k] != 0 && rim_rule[k] == 0) CHECK(core[k] != 0);
+    if (d.part[k] != 0) {
+      part_rim_rule += rim_rule[k] != 0 ? 1u : 0u;
+      part_kept += kept[k] != 0 ? 1u : 0u;
+    }
+    ring_pixels += d.ring[k];
+    if (d.ring[k] != 0 && kept[k] != 0) ++ring_kept;
+  }
+  // Some of the strip's outermost pixels the rim rule dropped are kept
+  // (measured: 634 -> 637 of the panel's pixels); of the shadow ring only
+  // pixels within half a voxel of the panel's edge points (the reference's
+  // outermost points lie on the edge here, not half a voxel inside), 16 of 140.
+  CAPTURE(part_rim_rule, part_kept, ring_kept, ring_pixels);
+  CHECK(part_kept > part_rim_rule);
+  CHECK(ring_kept * 5 <= ring_pixels);
 }
 
 TEST_CASE("projected fill: off, the mask is unchanged") {
