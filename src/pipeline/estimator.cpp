@@ -16,6 +16,7 @@
 #include "segment/clustering.hpp"
 #include "segment/mask_state.hpp"
 #include "segment/projected_fill.hpp"
+#include "segment/reference_pixels.hpp"
 #include "segment/vacated_growth.hpp"
 #include "solve/marginal_covariance.hpp"
 #include "track/person_proxy.hpp"
@@ -132,6 +133,7 @@ void Estimator::layout(Arena& arena) {
   labels_ = arena.allocate<cloud::PixelLabel>(pixels);
   pixel_scratch_ = arena.allocate<uint8_t>(pixels);
   person_scratch_ = arena.allocate<uint8_t>(pixels);
+  reference_part_ = arena.allocate<uint8_t>(segment::part_bit_bytes(pixels));
   voxels_.reserve(arena, background_capacity, pixels);
   fit_scratch_ = arena.allocate<unsigned char>(fit::track_fit_scratch_bytes(settings_.max_frame_records));
   fit_points_ = arena.allocate<Vec3>(settings_.max_frame_records);
@@ -594,6 +596,18 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   solution_.joint = joint;
   solution_.part_box = segment::part_bounds(background_cloud_, part_flags_.first(background_cloud_.count),
                                             static_cast<float>(settings_.candidates.tau_m));
+  {
+    // The part at the background's own pixels, on the used frames' evidence.
+    std::array<segment::FrameImage, align::kMaxAlignFrames> images{};
+    frame_images(joint, Span<segment::FrameImage>(images.data(), images.size()));
+    const segment::Visibility visibility{&camera_, Span<const segment::FrameImage>(
+                                                       images.data(), static_cast<size_t>(frame_count))};
+    segment::reference_part_pixels(view_of(background_depth_.data(), static_cast<size_t>(camera_.width)), rays_,
+                                   settings_.cloud.labels, background_cloud_,
+                                   part_flags_.first(background_cloud_.count), solution_.part_box,
+                                   static_cast<float>(settings_.candidates.tau_m), settings_.part_mask, joint,
+                                   visibility, segment_min_state(joint), reference_part_);
+  }
   fill_states(joint);
   // The range of the states of the pushed frames (fill_states gave each one).
   double low = std::numeric_limits<double>::infinity(), high = -low;
@@ -707,10 +721,11 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
                                              part_flags, solution_.joint.joint, state, settings_.mask_state);
   const geometry::RigidMotion T_ref_frame = geometry::joint_motion(solution_.joint.joint, -mask_at);
   // The mask is computed densely into pixel_scratch_, then copied with the caller's stride.
+  const segment::ReferencePixels reference_pixels{&camera_, background, reference_part_};
   segment::part_mask(view, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
                      settings_.cloud.labels, background_cloud_, part_flags_.first(background_cloud_.count),
                      solution_.part_box, T_ref_frame, static_cast<float>(settings_.candidates.tau_m),
-                     settings_.part_mask, pixel_scratch_);
+                     settings_.part_mask, pixel_scratch_, &reference_pixels);
   segment::take_swept_interior(view, labels, rays_, settings_.cloud.labels, background_cloud_, part_flags,
                                solution_.part_box, solution_.joint.joint, settings_.swept_interior, pixel_scratch_);
   segment::grow_mask_over_surface(view, labels, rays_, settings_.cloud.labels, background_cloud_, part_flags,

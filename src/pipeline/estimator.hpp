@@ -131,6 +131,7 @@ class Estimator {
   Span<cloud::PixelLabel> labels_;
   Span<uint8_t> pixel_scratch_;
   Span<uint8_t> person_scratch_;
+  Span<uint8_t> reference_part_;  // the background's pixels on the part, a bit each (reference_pixels.hpp), per estimate
   cloud::VoxelScratch voxels_;
   Span<unsigned char> fit_scratch_;
   Span<Vec3> fit_points_;

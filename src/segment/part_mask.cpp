@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "cloud/depth_noise.hpp"
+#include "segment/reference_pixels.hpp"
 
 namespace artseg::segment {
 
@@ -37,7 +38,10 @@ size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> la
                  const cloud::RayTable& rays, const cloud::LabelSettings& range,
                  const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
                  const Box3f& part_box, const geometry::RigidMotion& T_ref_frame, float tau_m,
-                 const PartMaskSettings& settings, Span<uint8_t> mask_out) {
+                 const PartMaskSettings& settings, Span<uint8_t> mask_out,
+                 const ReferencePixels* pixels) {
+  const ReferencePixels none;
+  const ReferencePixels& seen = (pixels != nullptr && settings.reference_pixels) ? *pixels : none;
   const auto vote_radius_m = static_cast<float>(settings.vote_radius_factor * static_cast<double>(reference.voxel_m));
   const Eigen::Matrix3f rotation = T_ref_frame.rotation.cast<float>();
   const Eigen::Vector3f translation = T_ref_frame.translation.cast<float>();
@@ -54,7 +58,10 @@ size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> la
       const Eigen::Vector3f x_ref = rotation * x + translation;
       if (!part_box.contains(x_ref)) continue;
       const cloud::Neighbor moved = reference.tree.nearest(x_ref, tau_m);
-      if (!moved.found() || !on_part(reference, part_flags, x_ref, moved, vote_radius_m)) continue;
+      if (!moved.found()) continue;
+      // The reference pixel that saw x_ref decides, else the voxels.
+      const PixelVerdict verdict = reference_verdict(seen, range, x_ref);
+      if (verdict != PixelVerdict::kPart && !on_part(reference, part_flags, x_ref, moved, vote_radius_m)) continue;
       if (label == cloud::PixelLabel::kPerson) {
         // The person mask is a segmenter's guess, grown twice over (by the
         // segmenter and by the labels). The depth says where the person
@@ -70,9 +77,12 @@ size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> la
       }
       if (label == cloud::PixelLabel::kStatic) {
         const cloud::Neighbor still = reference.tree.nearest(x, tau_m);
-        if (still.found() && still.squared_distance_m2 < moved.squared_distance_m2 &&
-            !on_part(reference, part_flags, x, still, vote_radius_m)) {
-          continue;  // the static scene explains it better
+        if (still.found() && still.squared_distance_m2 < moved.squared_distance_m2) {
+          const PixelVerdict still_verdict = reference_verdict(seen, range, x);
+          const bool off_part = still_verdict == PixelVerdict::kUnknown
+                                    ? !on_part(reference, part_flags, x, still, vote_radius_m)
+                                    : still_verdict == PixelVerdict::kOther;
+          if (off_part) continue;  // the static scene explains it better
         }
       }
       mask_out[pixel] = 255;

@@ -33,7 +33,14 @@ struct PartMaskSettings {
   // holes a voxel wide). 0: the nearest point's flag alone. The catalog's
   // IoU median: 0 0.819, 1.5 0.843, 2.2 0.844, 3.0 0.844 (every scene gains).
   double vote_radius_factor = 2.0;
+  // The reference's own pixels carry the part flags, each judged on the
+  // frames' evidence (reference_pixels.hpp), and a frame's moved-back point
+  // takes the flag of the reference pixel it projects to where the depths
+  // agree. false: the voxels alone.
+  bool reference_pixels = true;
 };
+
+struct ReferencePixels;
 
 // Whether the reference surface around x_ref is the part: the flag of its
 // nearest reference point (found) when set, else the vote of the points
@@ -47,11 +54,13 @@ Box3f part_bounds(const cloud::FrameCloud& reference, Span<const uint8_t> part_f
 // Writes 255 (part) or 0 for every pixel of the frame to mask_out (width *
 // height entries) and returns the part's pixel count. labels are the frame's
 // label_pixels() output; T_ref_frame moves the frame's points back to the
-// reference, T(J, -m_frame).
+// reference, T(J, -m_frame). pixels (may be null): the reference's per-pixel
+// part mask, which judges a moved-back point where it sees that point.
 size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> labels,
                  const cloud::RayTable& rays, const cloud::LabelSettings& range,
                  const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
                  const Box3f& part_box, const geometry::RigidMotion& T_ref_frame, float tau_m,
-                 const PartMaskSettings& settings, Span<uint8_t> mask_out);
+                 const PartMaskSettings& settings, Span<uint8_t> mask_out,
+                 const ReferencePixels* pixels = nullptr);
 
 }  // namespace artseg::segment

@@ -1,0 +1,67 @@
+// The segmented part at the reference's own pixels (issue #4, the part's rim).
+// The reference is a voxel cloud (1.5 cm voxels, 3-4 px at 1.5 m), so the
+// part's outline is known only to a voxel, and a voxel that straddles the
+// outline (a lid's front face above the chest's, both in one plane) carries
+// one flag for both. The reference depth image is kept, and each of its
+// pixels near the part is judged once per estimate on its own evidence, as
+// the segmentation judges a point (ALGORITHM.md stage 5): in a used frame
+// whose state is at least min_state, the pixel's point moved by the frame's
+// motion T(J, m_f) (Eqs. 1-3) lands on what the frame measured (the part took
+// it along), or the frame measured it where it was (it stayed). A pixel is
+// part when more frames say moved than stayed, off the part when more say
+// stayed; a frame saying both (a surface moving within itself) or neither
+// (hidden, under the person) says nothing, and without evidence the
+// voxels decide (on_part). A frame's moved-back point is then judged by the
+// reference pixel it projects to, where the reference's depth there agrees
+// with it; elsewhere the voxels decide as before.
+#pragma once
+
+#include <cstdint>
+
+#include "align/joint_estimate.hpp"
+#include "cloud/frame_cloud.hpp"
+#include "cloud/labels.hpp"
+#include "cloud/ray_table.hpp"
+#include "geometry/camera.hpp"
+#include "segment/part_mask.hpp"
+#include "segment/visibility.hpp"
+#include "util/span.hpp"
+
+namespace artseg::segment {
+
+// The reference image with its per-pixel part mask.
+struct ReferencePixels {
+  const geometry::PinholeCamera* camera = nullptr;  // null: none kept
+  cloud::DepthView depth;                           // the reference's depth image
+  Span<const uint8_t> part;                         // one bit a pixel (part_bit)
+};
+
+// The bytes of a per-pixel bit mask of `pixels` pixels, and its bits (v * width + u).
+inline size_t part_bit_bytes(size_t pixels) { return (pixels + 7) / 8; }
+inline bool part_bit(Span<const uint8_t> bits, size_t pixel) {
+  return ((static_cast<unsigned>(bits[pixel / 8]) >> (pixel % 8)) & 1u) != 0;
+}
+
+// Sets the bit of every pixel of the reference's depth image on the part in
+// part_out (part_bit_bytes(width * height) bytes, one bit a pixel, the
+// estimator's arena holds it for all the frames' masks) and returns the part's
+// pixel count. Only
+// pixels whose point lies in part_box and has a reference point within tau_m
+// can be part. visibility holds the used frames (images[0], the reference,
+// unused), joint their states; without a camera the voxels decide alone.
+size_t reference_part_pixels(const cloud::DepthView& depth, const cloud::RayTable& rays,
+                             const cloud::LabelSettings& range, const cloud::FrameCloud& reference,
+                             Span<const uint8_t> part_flags, const Box3f& part_box, float tau_m,
+                             const PartMaskSettings& settings, const align::JointEstimate& joint,
+                             const Visibility& visibility, double min_state, Span<uint8_t> part_out);
+
+enum class PixelVerdict : uint8_t { kUnknown, kPart, kOther };
+
+// The verdict of the reference pixel x_ref (a point in the reference camera's
+// frame) projects to: unknown outside the image, where the reference has no
+// depth, or where its depth differs from x_ref's by more than the static
+// threshold (the reference saw another surface there).
+PixelVerdict reference_verdict(const ReferencePixels& pixels, const cloud::LabelSettings& range,
+                               const Eigen::Vector3f& x_ref);
+
+}  // namespace artseg::segment
