@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "cloud/depth_noise.hpp"
 #include "cloud/depth_table.hpp"
@@ -99,6 +100,19 @@ void dilate_mask(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<u
 
 namespace {
 
+// The largest float f with double(f) <= bound: for a float d, double(d) <=
+// bound exactly when d <= f (a float above f is above bound too), so a float
+// comparison gives the double one's answer.
+float float_at_most(double bound) {
+  const float largest = std::numeric_limits<float>::max();
+  if (std::isnan(bound)) return std::numeric_limits<float>::quiet_NaN();  // no comparison holds
+  if (bound >= static_cast<double>(largest)) return largest;
+  if (bound <= -static_cast<double>(largest)) return -largest;
+  float f = static_cast<float>(bound);
+  if (static_cast<double>(f) > bound) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return f;
+}
+
 // True when some background pixel within the search window has a depth within
 // threshold of z (the centre first: the common case costs one comparison).
 template <typename BackgroundAt>
@@ -174,9 +188,72 @@ void label_pixels(const DepthView& frame, const DepthView& background, const Mas
 void label_pixels(const DepthView& frame, const DepthView& background, const MaskView& person,
                   const DepthTable& table, const LabelSettings& settings, Span<uint8_t> scratch,
                   Span<PixelLabel> labels_out) {
-  const auto frame_at = [&](int u, int v) { return table.metres(frame.at(u, v)); };
-  const auto background_at = [&](int u, int v) { return table.metres(background.at(u, v)); };
-  label_with(frame_at, background_at, frame.width, frame.height, person, settings, scratch, labels_out);
+  const int w = frame.width;
+  const int h = frame.height;
+  const auto width = static_cast<size_t>(w);
+  const size_t pixels = width * static_cast<size_t>(h);
+  const bool have_person = person.present();
+  if (have_person) {
+    Span<PixelLabel> temp_labels = labels_out;
+    Span<uint8_t> temp(reinterpret_cast<uint8_t*>(temp_labels.data()), pixels);
+    dilate_mask(person, std::max(0, settings.person_grow_px), temp, scratch);
+  }
+  // label_with's tests, row by row, each depth difference compared as a
+  // float with the largest float within the double threshold (the same
+  // outcome, see float_at_most).
+  const float centre_bound_m = float_at_most(settings.static_min_threshold_m);
+  const int r = settings.static_search_px;
+  for (int v = 0; v < h; ++v) {
+    const uint16_t* frame_row = frame.counts + static_cast<size_t>(v) * frame.stride;
+    const uint16_t* background_row = background.counts + static_cast<size_t>(v) * background.stride;
+    const uint8_t* person_row = have_person ? scratch.data() + static_cast<size_t>(v) * width : nullptr;
+    PixelLabel* out = labels_out.data() + static_cast<size_t>(v) * width;
+    for (int u = 0; u < w; ++u) {
+      const float z = table.metres(frame_row[u]);
+      PixelLabel label = PixelLabel::kInvalid;
+      if (z > 0.0f) {
+        if (person_row != nullptr && person_row[u] != 0) {
+          label = PixelLabel::kPerson;
+        } else {
+          const float z_bg = table.metres(background_row[u]);
+          if (z_bg > 0.0f && std::abs(z - z_bg) <= centre_bound_m) {
+            label = PixelLabel::kStatic;
+          } else {
+            const float bound_m = float_at_most(
+                static_threshold_m(z, settings.static_min_threshold_m, settings.static_sigma_factor));
+            label = PixelLabel::kDynamic;
+            const auto near = [&](int x, int y) {
+              const float z_near = table.metres(background.at(x, y));
+              return z_near > 0.0f && std::abs(z - z_near) <= bound_m;
+            };
+            if (near(u, v)) {
+              label = PixelLabel::kStatic;
+            } else {
+              for (int y = std::max(0, v - r); y <= std::min(h - 1, v + r) && label == PixelLabel::kDynamic; ++y) {
+                for (int x = std::max(0, u - r); x <= std::min(w - 1, u + r); ++x) {
+                  if (near(x, y)) {
+                    label = PixelLabel::kStatic;
+                    break;
+                  }
+                }
+              }
+            }
+          }
+        }
+      }
+      out[u] = label;
+    }
+  }
+}
+
+void add_person_labels(const MaskView& person, const LabelSettings& settings, Span<uint8_t> temp,
+                       Span<uint8_t> grown, Span<PixelLabel> labels) {
+  if (!person.present()) return;
+  dilate_mask(person, std::max(0, settings.person_grow_px), temp, grown);
+  const size_t pixels = static_cast<size_t>(person.width) * static_cast<size_t>(person.height);
+  for (size_t k = 0; k < pixels; ++k) {
+    if (grown[k] != 0 && labels[k] != PixelLabel::kInvalid) labels[k] = PixelLabel::kPerson;
+  }
 }
 
 }  // namespace artseg::cloud

@@ -44,6 +44,14 @@ void label_pixels(const DepthView& frame, const DepthView& background, const Mas
                   const DepthTable& table, const LabelSettings& settings, Span<uint8_t> scratch,
                   Span<PixelLabel> labels_out);
 
+// label_pixels' output with the person mask from its output without one (of
+// the same frame, in labels): a labelled pixel (not invalid) under the grown
+// person mask becomes kPerson, the rest stays (the same labels, bit for bit:
+// the person test comes first for every pixel with a valid depth). grown
+// receives the grown mask; temp and grown hold width * height entries.
+void add_person_labels(const MaskView& person, const LabelSettings& settings, Span<uint8_t> temp,
+                       Span<uint8_t> grown, Span<PixelLabel> labels);
+
 // A box dilation of mask (non-zero = set) by radius_px (< 0 counts as 0), separable: out and
 // temp hold width * height entries.
 void dilate_mask(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<uint8_t> out);

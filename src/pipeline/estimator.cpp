@@ -202,10 +202,16 @@ void Estimator::unpack_person(const Slot& slot, Span<uint8_t> out) const {
 }
 
 void Estimator::build_cloud(const cloud::DepthView& depth, const cloud::MaskView& person,
-                            const cloud::Vec3f* roi_centre, cloud::FrameCloud& out) {
+                            const cloud::Vec3f* roi_centre, cloud::FrameCloud& out, bool labelled_without_person) {
   const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
   const double start = clock_.now();
-  cloud::label_pixels(depth, background, person, depth_table_, settings_.cloud.labels, pixel_scratch_, labels_);
+  if (labelled_without_person) {
+    // The cloud's samples are free until build_frame_cloud: the dilation's temp.
+    const Span<uint8_t> temp(reinterpret_cast<uint8_t*>(voxels_.samples.data()), pixel_count());
+    cloud::add_person_labels(person, settings_.cloud.labels, temp, pixel_scratch_, labels_);
+  } else {
+    cloud::label_pixels(depth, background, person, depth_table_, settings_.cloud.labels, pixel_scratch_, labels_);
+  }
   push_timing_.push_labels_ms += elapsed_ms(clock_, start);
   const double cloud_start = clock_.now();
   cloud::build_frame_cloud(depth, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
@@ -293,7 +299,8 @@ artseg_status Estimator::push_frame(const uint16_t* depth, size_t stride_px, con
     slot.frame_index = frame_index;
     slot.mask_given = person_mask != nullptr;
     slot.hand = hand;
-    build_cloud(view, frame_person, &hand_m, slot.cloud);
+    const bool proxy = person_mask == nullptr && settings_.person_proxy.enabled;
+    build_cloud(view, frame_person, &hand_m, slot.cloud, proxy);
     slot.query_count = cloud::select_queries(slot.cloud, settings_.query_voxel_m, voxels_, slot.queries);
   }
   push_timing_.push_total_ms += elapsed_ms(clock_, start);
@@ -698,7 +705,7 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
   const cloud::DepthView view = view_of(depth, stride_px);
   const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
   cloud::label_pixels(view, background, cloud::MaskView{person_mask, camera_.width, camera_.height, mask_stride},
-                      settings_.cloud.labels, pixel_scratch_, labels_);
+                      depth_table_, settings_.cloud.labels, pixel_scratch_, labels_);
   // The state the mask is drawn at: the reported one, or one the frame's
   // depth agrees with clearly better (mask_state.hpp).
   const Span<const cloud::PixelLabel> labels(labels_.data(), labels_.size());
@@ -707,7 +714,7 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
                                              part_flags, solution_.joint.joint, state, settings_.mask_state);
   const geometry::RigidMotion T_ref_frame = geometry::joint_motion(solution_.joint.joint, -mask_at);
   // The mask is computed densely into pixel_scratch_, then copied with the caller's stride.
-  segment::part_mask(view, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
+  segment::part_mask(view, depth_table_, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
                      settings_.cloud.labels, background_cloud_, part_flags_.first(background_cloud_.count),
                      solution_.part_box, T_ref_frame, static_cast<float>(settings_.candidates.tau_m),
                      settings_.part_mask, pixel_scratch_);

@@ -87,8 +87,10 @@ class Estimator {
   void store_frame(Slot& slot, const uint16_t* depth, size_t stride_px, const uint8_t* person_mask,
                    size_t mask_stride);
   void unpack_person(const Slot& slot, Span<uint8_t> out) const;
+  // labelled_without_person: labels_ holds this frame's labels without a
+  // person mask already (person_proxy_of's), so only the person's are added.
   void build_cloud(const cloud::DepthView& depth, const cloud::MaskView& person, const cloud::Vec3f* roi_centre,
-                   cloud::FrameCloud& out);
+                   cloud::FrameCloud& out, bool labelled_without_person = false);
   // The person proxy of a frame pushed without a mask, in person_scratch_
   // (valid until the next push or mask call).
   cloud::MaskView person_proxy_of(const cloud::DepthView& depth, const track::HandObservation& hand);

@@ -33,11 +33,16 @@ Box3f part_bounds(const cloud::FrameCloud& reference, Span<const uint8_t> part_f
   return box;
 }
 
-size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> labels,
-                 const cloud::RayTable& rays, const cloud::LabelSettings& range,
-                 const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
-                 const Box3f& part_box, const geometry::RigidMotion& T_ref_frame, float tau_m,
-                 const PartMaskSettings& settings, Span<uint8_t> mask_out) {
+namespace {
+
+// The one implementation of both forms: metres_of(count) is the valid depth
+// of a depth count in metres, or 0 (depth_or_zero_m, or its table).
+template <typename MetresOf>
+size_t part_mask_with(const cloud::DepthView& depth, const MetresOf& metres_of, Span<const cloud::PixelLabel> labels,
+                      const cloud::RayTable& rays, const cloud::LabelSettings& range,
+                      const cloud::FrameCloud& reference, Span<const uint8_t> part_flags, const Box3f& part_box,
+                      const geometry::RigidMotion& T_ref_frame, float tau_m, const PartMaskSettings& settings,
+                      Span<uint8_t> mask_out) {
   const auto vote_radius_m = static_cast<float>(settings.vote_radius_factor * static_cast<double>(reference.voxel_m));
   const Eigen::Matrix3f rotation = T_ref_frame.rotation.cast<float>();
   const Eigen::Vector3f translation = T_ref_frame.translation.cast<float>();
@@ -48,7 +53,7 @@ size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> la
       mask_out[pixel] = 0;
       const cloud::PixelLabel label = labels[pixel];
       if (label == cloud::PixelLabel::kInvalid) continue;
-      const float z = cloud::depth_or_zero_m(depth.at(u, v), depth.unit_m, range);
+      const float z = metres_of(depth.at(u, v));
       if (z <= 0.0f) continue;
       const Eigen::Vector3f x = rays.point(pixel, z);
       const Eigen::Vector3f x_ref = rotation * x + translation;
@@ -80,6 +85,28 @@ size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> la
     }
   }
   return count;
+}
+
+}  // namespace
+
+size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> labels,
+                 const cloud::RayTable& rays, const cloud::LabelSettings& range,
+                 const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
+                 const Box3f& part_box, const geometry::RigidMotion& T_ref_frame, float tau_m,
+                 const PartMaskSettings& settings, Span<uint8_t> mask_out) {
+  const auto metres_of = [&](uint16_t count) { return cloud::depth_or_zero_m(count, depth.unit_m, range); };
+  return part_mask_with(depth, metres_of, labels, rays, range, reference, part_flags, part_box, T_ref_frame, tau_m,
+                        settings, mask_out);
+}
+
+size_t part_mask(const cloud::DepthView& depth, const cloud::DepthTable& table, Span<const cloud::PixelLabel> labels,
+                 const cloud::RayTable& rays, const cloud::LabelSettings& range,
+                 const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
+                 const Box3f& part_box, const geometry::RigidMotion& T_ref_frame, float tau_m,
+                 const PartMaskSettings& settings, Span<uint8_t> mask_out) {
+  const auto metres_of = [&table](uint16_t count) { return table.metres(count); };
+  return part_mask_with(depth, metres_of, labels, rays, range, reference, part_flags, part_box, T_ref_frame, tau_m,
+                        settings, mask_out);
 }
 
 }  // namespace artseg::segment

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 
+#include "cloud/depth_table.hpp"
 #include "cloud/frame_cloud.hpp"
 #include "geometry/rigid_motion.hpp"
 #include "util/span.hpp"
@@ -49,6 +50,14 @@ Box3f part_bounds(const cloud::FrameCloud& reference, Span<const uint8_t> part_f
 // label_pixels() output; T_ref_frame moves the frame's points back to the
 // reference, T(J, -m_frame).
 size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> labels,
+                 const cloud::RayTable& rays, const cloud::LabelSettings& range,
+                 const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
+                 const Box3f& part_box, const geometry::RigidMotion& T_ref_frame, float tau_m,
+                 const PartMaskSettings& settings, Span<uint8_t> mask_out);
+
+// The same mask, bit for bit, with the counts converted by a table built for
+// depth.unit_m and range (the estimator's form: one float read per pixel).
+size_t part_mask(const cloud::DepthView& depth, const cloud::DepthTable& table, Span<const cloud::PixelLabel> labels,
                  const cloud::RayTable& rays, const cloud::LabelSettings& range,
                  const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,
                  const Box3f& part_box, const geometry::RigidMotion& T_ref_frame, float tau_m,

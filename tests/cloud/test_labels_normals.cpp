@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cloud/depth_noise.hpp"
+#include "cloud/depth_table.hpp"
 #include "cloud/labels.hpp"
 #include "cloud/normals.hpp"
 #include "cloud/ray_table.hpp"
@@ -148,4 +149,120 @@ TEST_CASE("normals of a tilted plane match the analytic normal and face the came
   Vec3f normal;
   CHECK_FALSE(normal_at(DepthView{lonely.data(), kW, kH, kW, 0.001}, rays.table, range, 40, 30,
                         2.0f, NormalSettings{}, normal));
+}
+
+TEST_CASE("table labels equal the direct labels at every depth difference around the thresholds") {
+  // Each third row holds one depth, each third column another difference to
+  // the background (in counts, through both thresholds and beyond), so the
+  // float comparison of the table form meets the double threshold's edge
+  // exactly; the pixels between have no background (so the search window
+  // finds no other match).
+  constexpr int kCols = 240;
+  constexpr int kRows = 96;
+  const size_t pixels = static_cast<size_t>(kCols * kRows);
+  struct Case {
+    double unit_m;
+    double min_threshold_m;
+    double sigma_factor;
+    int search_px;
+  };
+  for (const Case c : {Case{0.001, 0.02, 3.0, 2}, Case{0.0001, 0.02, 3.0, 0}, Case{0.0001, 0.0123, 9.0, 2},
+                       Case{0.00025, 0.0051, 30.0, 1},
+                       // Depths and differences exact in float (2^-10 m counts), the threshold
+                       // just below 20 counts: a float rounded to nearest would let 20 counts match.
+                       Case{0.0009765625, 20 * 0.0009765625 - 1e-12, 3.0, 2}}) {
+    LabelSettings settings;
+    settings.static_min_threshold_m = c.min_threshold_m;
+    settings.static_sigma_factor = c.sigma_factor;
+    settings.static_search_px = c.search_px;
+    std::vector<float> table_storage(DepthTable::kEntries);
+    DepthTable table;
+    table.build(c.unit_m, settings, Span<float>(table_storage.data(), table_storage.size()));
+    std::vector<uint16_t> frame(pixels), background(pixels);
+    std::vector<uint8_t> person(pixels, 0);
+    const auto threshold_counts = [&](double z_m) {
+      return static_threshold_m(z_m, c.min_threshold_m, c.sigma_factor) / c.unit_m;
+    };
+    for (int v = 0; v < kRows; ++v) {
+      const double z_m = std::min(0.35 + 0.043 * v, 4.4);
+      const auto count = static_cast<int>(z_m / c.unit_m);
+      // Every whole difference from 20 counts inside to 20 outside the threshold, both signs.
+      const auto edge = static_cast<int>(threshold_counts(z_m));
+      for (int u = 0; u < kCols; ++u) {
+        const int j = (u / 3) % 40;
+        const int d = (u / 3 < 40 ? -1 : 1) * (edge - 20 + j);
+        const size_t k = static_cast<size_t>(v * kCols + u);
+        frame[k] = static_cast<uint16_t>(count);
+        background[k] = static_cast<uint16_t>(std::clamp(count + d, 0, 65535));
+        if (u % 3 != 0 || v % 3 != 0 || (u * 7 + v * 3) % 23 == 0) background[k] = 0;
+        if ((u + v) % 31 == 0) person[k] = 1;
+      }
+    }
+    const DepthView frame_view{frame.data(), kCols, kRows, kCols, c.unit_m};
+    const DepthView background_view{background.data(), kCols, kRows, kCols, c.unit_m};
+    std::vector<uint8_t> scratch(pixels);
+    std::vector<PixelLabel> direct(pixels), fast(pixels);
+    for (const bool with_person : {false, true}) {
+      const MaskView mask = with_person ? MaskView{person.data(), kCols, kRows, kCols} : MaskView{};
+      label_pixels(frame_view, background_view, mask, settings, Span<uint8_t>(scratch.data(), pixels),
+                   Span<PixelLabel>(direct.data(), pixels));
+      label_pixels(frame_view, background_view, mask, table, settings, Span<uint8_t>(scratch.data(), pixels),
+                   Span<PixelLabel>(fast.data(), pixels));
+      CHECK(direct == fast);
+      size_t statics = 0, dynamic = 0;  // on the grid of compared pixels: both sides of the thresholds are met
+      for (int v = 0; v < kRows; v += 3) {
+        for (int u = 0; u < kCols; u += 3) {
+          const PixelLabel l = fast[static_cast<size_t>(v * kCols + u)];
+          statics += l == PixelLabel::kStatic ? 1u : 0u;
+          dynamic += l == PixelLabel::kDynamic ? 1u : 0u;
+        }
+      }
+      CHECK(statics > 400);
+      CHECK(dynamic > 400);
+    }
+  }
+}
+
+TEST_CASE("add_person_labels on the labels without a mask gives the labels with it") {
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int> count_noise(-30, 30);
+  std::uniform_int_distribution<int> any(0, 99);
+  const size_t pixels = static_cast<size_t>(kW * kH);
+  std::vector<uint16_t> bg(pixels), frame(pixels);
+  std::vector<uint8_t> person(pixels, 0);
+  for (int v = 0; v < kH; ++v) {
+    for (int u = 0; u < kW; ++u) {
+      const size_t k = at(u, v);
+      bg[k] = static_cast<uint16_t>(1500 + 10 * u);
+      frame[k] = static_cast<uint16_t>(static_cast<int>(bg[k]) + count_noise(rng));
+      const int r = any(rng);
+      if (r < 5) frame[k] = 0;          // no measurement: never a person
+      else if (r < 8) frame[k] = 6000;  // out of range: neither
+      if ((u - 30) * (u - 30) + (v - 25) * (v - 25) < 60 || (u == 70 && v > 40)) person[k] = 1;
+    }
+  }
+  LabelSettings settings;
+  std::vector<float> table_storage(DepthTable::kEntries);
+  DepthTable table;
+  table.build(0.001, settings, Span<float>(table_storage.data(), table_storage.size()));
+  const DepthView frame_view{frame.data(), kW, kH, kW, 0.001};
+  const DepthView bg_view{bg.data(), kW, kH, kW, 0.001};
+  const MaskView mask{person.data(), kW, kH, kW};
+  std::vector<uint8_t> scratch(pixels), grown(pixels), temp(pixels);
+  std::vector<PixelLabel> with_mask(pixels), added(pixels);
+  label_pixels(frame_view, bg_view, mask, table, settings, Span<uint8_t>(scratch.data(), pixels),
+               Span<PixelLabel>(with_mask.data(), pixels));
+  label_pixels(frame_view, bg_view, MaskView{}, table, settings, Span<uint8_t>(grown.data(), pixels),
+               Span<PixelLabel>(added.data(), pixels));
+  add_person_labels(mask, settings, Span<uint8_t>(temp.data(), pixels), Span<uint8_t>(grown.data(), pixels),
+                    Span<PixelLabel>(added.data(), pixels));
+  CHECK(added == with_mask);
+  CHECK(grown == scratch);  // the grown mask, as label_pixels leaves it
+  size_t persons = 0, invalid_under_mask = 0;
+  for (size_t k = 0; k < pixels; ++k) {
+    persons += with_mask[k] == PixelLabel::kPerson ? 1u : 0u;
+    invalid_under_mask += scratch[k] != 0 && with_mask[k] == PixelLabel::kInvalid ? 1u : 0u;
+  }
+  CHECK(persons > 200);            // the mask, grown, is there
+  CHECK(invalid_under_mask > 5);   // ... and has invalid pixels that stay invalid
 }
