@@ -1,1 +1,1 @@
-target_sources(artseg_objects PRIVATE alignment_problem.cpp icp.cpp)
+target_sources(artseg_objects PRIVATE alignment_problem.cpp depth_edge.cpp icp.cpp)

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "align/alignment_problem.hpp"
+#include "align/depth_edge.hpp"
 #include "cloud/point_pixel.hpp"
 
 namespace artseg::align {
@@ -30,8 +31,10 @@ double gate_at(const IcpSchedule& schedule, int iteration) {
 
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
                  double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
-                 bool* truncated, const JointEstimate* visibility_estimate, double hidden_margin_m) {
+                 bool* truncated, const JointEstimate* visibility_estimate, double hidden_margin_m,
+                 double depth_edge_jump_m) {
   const auto margin = static_cast<float>(hidden_margin_m);
+  const auto edge_jump = static_cast<float>(depth_edge_jump_m);
   size_t count = 0;
   const int frame_count = static_cast<int>(frames.size());
   for (int a = 1; a < frame_count; ++a) {
@@ -55,6 +58,7 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
       for (size_t slot = 0; slot < from.queries.size(); ++slot) {
         const uint32_t index = from.queries[slot];
         const Eigen::Vector3f& p = from.cloud->positions_m[index];
+        if (edge_jump > 0.0f && mixed_depth_pixel(from.camera, from.depth, p, edge_jump)) continue;
         if (check && hidden_in(to, seen_rotation * p + seen_translation, margin)) continue;
         const Eigen::Vector3f moved = rotation * p + translation;
         const cloud::Neighbor nn = to.cloud->tree.nearest(moved, static_cast<float>(gate_m), hint);
@@ -106,7 +110,7 @@ void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, 
     const size_t count = associate(frames, estimate, all_pairs, gate_at(schedule, iteration),
                                    static_cast<float>(schedule.hand_weight_c_m),
                                    schedule.point_to_plane, pair_buffer, &truncated, visibility_estimate,
-                                   schedule.hidden_margin_m);
+                                   schedule.hidden_margin_m, schedule.depth_edge_jump_m);
     report.pairs_truncated = report.pairs_truncated || truncated;
     report.pair_count = count;
     ++report.outer_iterations;

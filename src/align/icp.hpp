@@ -51,6 +51,17 @@ struct IcpSchedule {
   // the solved one, pushing points behind a surface would drop their pairs, a
   // way out of the cost (measured: every state of a drawer drifted by +0.35 m).
   double hidden_margin_m = 0.03;
+  // Queries on a mixed depth pixel of their own frame make no pair (a
+  // deviation from the paper, see depth_edge.hpp): no measured 4-neighbour
+  // lies within this depth of the pixel's. 5 cm is the step between
+  // neighbouring pixels of a surface seen at about 85 degrees from its normal
+  // at 2.5 m (Azure, 504 px focal length). 0: off. Off: measured over four
+  // takes (session 11, oven11's report), at 0.05 oven_door_above's direction
+  // goes 0.26/0.50/6.52/3.63 -> 0.34/0.11/0.16/0.11 deg and its states
+  // 1.12/1.36/6.33/4.75 -> 1.33/1.03/1.51/0.74 deg, but lid_chest's states
+  // 1.05/1.20/1.84/0.90 -> 2.50/2.52/0.50/1.45 deg and drawer_shallow_desk's
+  // direction 3.70/3.11/2.32/6.82 -> 9.42/2.08/2.33/8.90 deg.
+  double depth_edge_jump_m = 0.0;
 };
 
 struct IcpReport {
@@ -81,10 +92,12 @@ double gate_at(const IcpSchedule& schedule, int iteration);
 // With point_to_plane, pairs whose target has a normal use it. With a
 // visibility estimate, a query that this estimate moves behind the target
 // frame's measured surface by more than hidden_margin_m makes no pair there.
+// With depth_edge_jump_m > 0, a query on a mixed depth pixel of its own
+// frame (mixed_depth_pixel) makes no pair.
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
                  double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
                  bool* truncated, const JointEstimate* visibility_estimate = nullptr,
-                 double hidden_margin_m = 0.0);
+                 double hidden_margin_m = 0.0, double depth_edge_jump_m = 0.0);
 
 // Runs the schedule from the estimate in place. pair_buffer bounds the pairs.
 // The visibility of the pairs is judged under the estimate it starts from.

@@ -1,1 +1,1 @@
-artseg_add_test(test_align test_alignment_problem.cpp test_icp.cpp test_icp_visibility.cpp)
+artseg_add_test(test_align test_alignment_problem.cpp test_depth_edge.cpp test_icp.cpp test_icp_visibility.cpp)

@@ -1,0 +1,33 @@
+#include "align/depth_edge.hpp"
+
+#include <cmath>
+#include <cstdint>
+
+#include "cloud/point_pixel.hpp"
+
+namespace artseg::align {
+
+bool mixed_depth_pixel(const geometry::PinholeCamera* camera, const cloud::DepthView& depth, const Eigen::Vector3f& p,
+                   float jump_m) {
+  if (camera == nullptr || depth.counts == nullptr) return false;
+  cloud::PointPixel pixel;
+  if (!cloud::pixel_of_point(*camera, depth, p, pixel)) return false;
+  const uint16_t own = depth.at(pixel.u, pixel.v);
+  if (own == 0) return false;
+  const double own_m = static_cast<double>(own) * depth.unit_m;
+  const int du[4] = {-1, 1, 0, 0};
+  const int dv[4] = {0, 0, -1, 1};
+  int measured = 0;
+  for (int k = 0; k < 4; ++k) {
+    const int u = pixel.u + du[k], v = pixel.v + dv[k];
+    if (!depth.contains(u, v)) continue;
+    const uint16_t other = depth.at(u, v);
+    if (other == 0) continue;
+    ++measured;
+    // A neighbour on the same surface: the pixel is not a mixed one.
+    if (std::abs(static_cast<double>(other) * depth.unit_m - own_m) <= static_cast<double>(jump_m)) return false;
+  }
+  return measured > 0;
+}
+
+}  // namespace artseg::align
