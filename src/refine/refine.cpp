@@ -137,10 +137,17 @@ size_t weak_direction_pairs(const cloud::FrameCloud& reference, Span<const uint8
   if (n == 0) return 0;
   information /= static_cast<double>(n);
   centroid /= static_cast<double>(n);
-  // The direction the held axes hold: a face pushed along its normal moves
-  // along that normal; anything else where the estimate has it.
-  const Eigen::Vector3d face = face_normal(reference, part_flags, d, settings.face_normal_trim_dot);
-  const Eigen::Vector3d held = face.dot(d) >= settings.face_normal_min_dot ? face : d;
+  // The direction the held axes hold: a face pushed along its normal, seen
+  // obliquely, moves along that normal; anything else where the estimate has
+  // it (see RefineSettings). The faces' normal only when the rule is on.
+  Eigen::Vector3d held = d;
+  if (settings.face_normal_min_dot <= 1.0) {
+    const Eigen::Vector3d face = face_normal(reference, part_flags, d, settings.face_normal_trim_dot);
+    const Eigen::Vector3d ray = centroid.normalized();  // camera frame: from the camera to the faces
+    if (face.dot(d) >= settings.face_normal_min_dot && std::abs(ray.dot(face)) <= settings.face_normal_max_view_dot) {
+      held = face;
+    }
+  }
   const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - d * d.transpose();
   // Its eigenvectors: d itself (eigenvalue 0, skipped) and two across it.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(projector * information * projector);

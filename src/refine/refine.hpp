@@ -57,14 +57,25 @@ struct RefineSettings {
   // part masks as its only queries: 1-15 deg), while the front's normal,
   // measured by its hundreds of points, was within 1 deg. A sliding door's
   // normal is across d (80-86 deg): its axis stays held where the estimate had it.
-  // OFF by default (above 1: never): it assumes the part moves along its
-  // face's normal, and the constructed flush drawer of tests/pipeline (moving
-  // 5.7 deg off its front's normal, noise-free) then ends 5.7 deg off, where the
-  // alignment had it within 2 deg. On (0.94 = cos 20 deg) the catalog's worst
-  // direction error fell from 7.25 / 3.11 deg to 2.21 / 2.01 deg (takes 0 / 1000,
-  // drawers 0.06-0.54 deg); see the ddir10 report. What it lacks: a test of
-  // whether the alignment measured the components across d (its uncertainty).
-  double face_normal_min_dot = 2.0;
+  // Where the alignment is left alone (face_normal_max_view_dot): where the
+  // camera sees the face along its normal (|ray . face normal| above it, the
+  // ray from the camera to the segmented points' centroid). Why: the depth's
+  // errors (noise, the edges' mixed pixels, the nearest noisy sample being
+  // more often one nearer the camera) lie along the ray; seen head-on they move
+  // the pairs along d, which the states take up, and the components across d
+  // are the alignment's measurement; seen obliquely a share sin(ray, normal) of
+  // them lies across d, and that is where the alignment's direction was biased.
+  // This is a test of exposure to that bias, not of what the alignment
+  // measured: measures of the latter did not separate the cases (ddir11
+  // report: the refinement's cost at the face normal against the estimate,
+  // the hand track's agreement, a free refinement's agreement with the
+  // alignment). Measured ray-to-normal angles: the constructed flush drawer of
+  // tests/pipeline (moving 5.7 deg off its front's normal, noise-free, which
+  // the alignment gets within 1.4 deg) 0.2 deg; the catalog's drawers 11.3
+  // (axial) to 47 deg (shallow_desk), takes 0 and 3000. 5 deg lies between.
+  // Set face_normal_min_dot above 1 to switch the rule off.
+  double face_normal_max_view_dot = 0.9962;  // cos 5 deg
+  double face_normal_min_dot = 0.94;  // cos 20 deg
   // The faces' normal: the mean of the segmented points' normals (each turned
   // to d's side), then the mean of those within acos(face_normal_trim_dot) of
   // it (the edges' and corners' normals, tilted by the depth's mixed pixels,
@@ -84,8 +95,8 @@ struct FrameHand {
 // measure weakly (mean squared normal component along it < min_information):
 // per frame f, a point-to-plane pair whose residual is s_f times the
 // direction's component along that axis, zero at the given estimate, or at the
-// points' face normal when that is within acos(face_normal_min_dot) of d (see
-// RefineSettings; min_information is weak_direction_information, the weight
+// points' face normal when that is within acos(face_normal_min_dot) of d and
+// seen obliquely (see RefineSettings; min_information is weak_direction_information, the weight
 // weak_direction_weight). Returns how many were written (none for a revolute
 // estimate or weight <= 0).
 size_t weak_direction_pairs(const cloud::FrameCloud& reference, Span<const uint8_t> part_flags,

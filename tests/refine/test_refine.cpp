@@ -147,7 +147,8 @@ TEST_CASE("a front's held axes hold its normal's direction, not the estimate's, 
   std::vector<artseg::align::Correspondence> out(1000);
   const Span<const uint8_t> flags(scene.flags.data(), scene.flags.size());
   RefineSettings settings;
-  settings.face_normal_min_dot = std::cos(20.0 * M_PI / 180.0);  // on (off by default)
+  settings.face_normal_min_dot = std::cos(20.0 * M_PI / 180.0);
+  settings.face_normal_max_view_dot = 1.0;  // any view (this front is seen head-on; see the view test)
   const JointEstimate tilted = scene.tilted_start(5.0);
   const size_t n = weak_direction_pairs(scene.clouds[0].cloud, flags, tilted, settings,
                                         Span<artseg::align::Correspondence>(out.data(), out.size()));
@@ -173,6 +174,51 @@ TEST_CASE("a front's held axes hold its normal's direction, not the estimate's, 
     const Vec3 r = tilted.motion_b_from_a(0, out[k].frame_b).apply(out[k].p_a_m.cast<double>()) -
                    out[k].q_b_m.cast<double>();
     CHECK(std::abs(out[k].normal_b.cast<double>().dot(r)) < 1e-6);
+  }
+}
+
+TEST_CASE("a front's normal is held only where the camera sees the front obliquely") {
+  // One plate (normal -z) pushed along a direction 5 deg off its normal, in
+  // two places: centred on the optical axis (seen head-on: the alignment's
+  // components across d are kept) and 0.8 m to the side at 2 m (seen 22 deg
+  // off its normal: the normal's are held).
+  const Vec3 normal(0.0, 0.0, -1.0);
+  JointEstimate tilted;
+  tilted.joint = Joint::prismatic(Eigen::AngleAxisd(5.0 * M_PI / 180.0, Vec3::UnitY()) * normal);
+  tilted.frame_count = 6;
+  for (int f = 0; f < 6; ++f) tilted.states_m_or_rad[static_cast<size_t>(f)] = 0.03 * f;
+  JointEstimate at_normal = tilted;
+  at_normal.joint = Joint::prismatic(normal);
+  const RefineSettings settings;  // the defaults: on
+  for (const double x0 : {0.0, 0.8}) {
+    artseg::test::OwnedCloud plate;
+    for (double x = -0.2; x <= 0.2; x += 0.01)
+      for (double y = -0.1; y <= 0.1; y += 0.01)
+        plate.add(Vec3f(static_cast<float>(x0 + x), static_cast<float>(y), 2.0f), normal.cast<float>(), false);
+    plate.finish(0.01f);
+    const std::vector<uint8_t> flags(plate.positions.size(), 1);
+    std::vector<artseg::align::Correspondence> out(100);
+    const size_t n = weak_direction_pairs(plate.cloud, Span<const uint8_t>(flags.data(), flags.size()), tilted,
+                                          settings, Span<artseg::align::Correspondence>(out.data(), out.size()));
+    REQUIRE(n == 2 * 5);
+    double at_estimate = 0.0, at_face = 0.0;
+    for (size_t k = 0; k < n; ++k) {
+      const auto residual = [&](const JointEstimate& e) {
+        return std::abs(out[k].normal_b.cast<double>().dot(
+            e.motion_b_from_a(0, out[k].frame_b).apply(out[k].p_a_m.cast<double>()) - out[k].q_b_m.cast<double>()));
+      };
+      at_estimate = std::max(at_estimate, residual(tilted));
+      at_face = std::max(at_face, residual(at_normal));
+    }
+    INFO("plate at x = " << x0 << " m: largest residual at the estimate " << at_estimate << " m, at the normal "
+                         << at_face << " m");
+    if (x0 == 0.0) {
+      CHECK(at_estimate < 1e-6);  // head-on: held where the estimate has it
+      CHECK(at_face > 0.01);      // 5 deg over the last frame's 0.15 m: 1.3 cm
+    } else {
+      CHECK(at_face < 1e-5);  // oblique: held at the front's normal
+      CHECK(at_estimate > 0.01);
+    }
   }
 }
 
@@ -206,7 +252,8 @@ TEST_CASE("without the hand term the refinement turns a front's direction to its
   RefineSettings settings;
   settings.lambda = 0.0;
   settings.point_to_plane = true;
-  settings.face_normal_min_dot = std::cos(20.0 * M_PI / 180.0);  // on (off by default)
+  settings.face_normal_min_dot = std::cos(20.0 * M_PI / 180.0);
+  settings.face_normal_max_view_dot = 1.0;  // any view (this front is seen head-on; see the view test)
   std::vector<artseg::align::Correspondence> buffer(100000);
   const auto refined = [&](JointEstimate e) {
     refine_joint(Span<const artseg::cloud::FrameCloud* const>(scene.views.data(), scene.views.size()),
