@@ -152,9 +152,16 @@ size_t weak_direction_pairs(const cloud::FrameCloud& reference, Span<const uint8
   // Its eigenvectors: d itself (eigenvalue 0, skipped) and two across it.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(projector * information * projector);
   size_t count = 0;
+  Eigen::Vector3d previous = Eigen::Vector3d::Zero();  // the held axis before this one
   for (int e = 0; e < 3; ++e) {
-    const Eigen::Vector3d axis = eigen.eigenvectors().col(e);
+    Eigen::Vector3d axis = eigen.eigenvectors().col(e);
     if (std::abs(axis.dot(d)) > 0.5 || eigen.eigenvalues()(e) >= settings.weak_direction_information) continue;
+    // Across the held direction (the same when that is d): an axis with a
+    // component along it would tie the frame's state to its starting value
+    // (the pair's target is s_f held at the starting s_f).
+    axis -= axis.dot(held) * held + axis.dot(previous) * previous;
+    axis.normalize();
+    previous = axis;
     // A weak axis: the motion along it is held (residual s_f axis . (d' - held)
     // for the direction d' being solved).
     for (int f = 1; f < estimate.frame_count; ++f) {
