@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -189,6 +190,10 @@ TEST_CASE("a front's normal is held only where the camera sees the front oblique
   for (int f = 0; f < 6; ++f) tilted.states_m_or_rad[static_cast<size_t>(f)] = 0.03 * f;
   JointEstimate at_normal = tilted;
   at_normal.joint = Joint::prismatic(normal);
+  // The same at other states: the held pairs must not tie a frame's state to
+  // its starting value (the held axes lie across the held direction).
+  JointEstimate at_normal_moved = at_normal;
+  for (int f = 1; f < 6; ++f) at_normal_moved.states_m_or_rad[static_cast<size_t>(f)] += 0.1;
   const RefineSettings settings;  // the defaults: on
   for (const double x0 : {0.0, 0.8}) {
     artseg::test::OwnedCloud plate;
@@ -208,7 +213,7 @@ TEST_CASE("a front's normal is held only where the camera sees the front oblique
             e.motion_b_from_a(0, out[k].frame_b).apply(out[k].p_a_m.cast<double>()) - out[k].q_b_m.cast<double>()));
       };
       at_estimate = std::max(at_estimate, residual(tilted));
-      at_face = std::max(at_face, residual(at_normal));
+      at_face = std::max({at_face, residual(at_normal), residual(at_normal_moved)});
     }
     INFO("plate at x = " << x0 << " m: largest residual at the estimate " << at_estimate << " m, at the normal "
                          << at_face << " m");
