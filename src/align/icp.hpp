@@ -55,13 +55,16 @@ struct IcpSchedule {
   // deviation from the paper, see depth_edge.hpp): no measured 4-neighbour
   // lies within this depth of the pixel's. 5 cm is the step between
   // neighbouring pixels of a surface seen at about 85 degrees from its normal
-  // at 2.5 m (Azure, 504 px focal length). 0: off. Off: measured over four
-  // takes (session 11, oven11's report), at 0.05 oven_door_above's direction
-  // goes 0.26/0.50/6.52/3.63 -> 0.34/0.11/0.16/0.11 deg and its states
-  // 1.12/1.36/6.33/4.75 -> 1.33/1.03/1.51/0.74 deg, but lid_chest's states
-  // 1.05/1.20/1.84/0.90 -> 2.50/2.52/0.50/1.45 deg and drawer_shallow_desk's
-  // direction 3.70/3.11/2.32/6.82 -> 9.42/2.08/2.33/8.90 deg.
-  double depth_edge_jump_m = 0.0;
+  // at 2.5 m (Azure, 504 px focal length). 0: off. Measured over four takes
+  // (session 11; takes 0/1000/2000/3000, with the refinement's face-normal
+  // hold on): oven_door_above's direction 0.26/0.50/6.52/3.63 -> 0.34/0.11/
+  // 0.16/0.11 deg and its states 1.12/1.36/6.33/4.75 -> 1.33/1.03/1.51/0.74
+  // deg; the catalog's direction worst 2.21/2.01/6.52/3.63 -> 1.93/1.25/2.38/
+  // 0.87 deg. The cost: lid_chest's states 1.05/1.20/1.84/0.90 -> 2.50/2.52/
+  // 0.50/1.45 deg, oven_door_oblique's IoU -0.02 on take 1000. Without the
+  // face-normal hold the rule tilted drawer_shallow_desk (3.70 -> 9.42 deg on
+  // take 0): the two belong together.
+  double depth_edge_jump_m = 0.05;
 };
 
 struct IcpReport {
