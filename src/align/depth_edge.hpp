@@ -16,7 +16,8 @@
 
 namespace artseg::align {
 
-// True when p (in the frame's own coordinates, a point the frame measured)
+// True when p (in the frame's own coordinates: a query, the mean of a voxel's
+// points, which lies near the pixels it was measured at)
 // falls on a pixel whose depth differs from every measured 4-neighbour's by
 // more than jump_m (a pixel on neither side of a step, or a spike; the pixels
 // on either side of a step keep a neighbour on their surface); false outside

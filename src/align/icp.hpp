@@ -23,8 +23,9 @@ struct AlignFrame {
   bool hand_detected = false;
   Eigen::Vector3f hand_m = Eigen::Vector3f::Zero();  // h_i, this frame's coordinates
   // What this frame measured, for the visibility check of the pairs made with
-  // it as target (see IcpSchedule::hidden_margin_m); camera == nullptr or
-  // depth.counts == nullptr: no check.
+  // it as target (see IcpSchedule::hidden_margin_m) and the mixed-pixel test
+  // of its own queries (IcpSchedule::depth_edge_jump_m); camera == nullptr or
+  // depth.counts == nullptr: neither.
   const geometry::PinholeCamera* camera = nullptr;
   cloud::DepthView depth;
 };

@@ -132,8 +132,10 @@ bool matches_background(const BackgroundAt& background_at, int width, int height
   return false;
 }
 
-// The one implementation of both forms: frame_at / background_at(u, v) give
-// the valid depth in metres, or 0.
+// The direct form's implementation: frame_at / background_at(u, v) give the
+// valid depth in metres, or 0. The table form (label_pixels with a
+// DepthTable, below) is the same rule written out by rows; a test in
+// tests/cloud/test_labels_normals.cpp compares the two.
 template <typename FrameAt, typename BackgroundAt>
 void label_with(const FrameAt& frame_at, const BackgroundAt& background_at, int w, int h,
                 const MaskView& person, const LabelSettings& settings, Span<uint8_t> scratch,

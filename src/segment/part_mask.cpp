@@ -63,7 +63,8 @@ size_t part_mask_with(const cloud::DepthView& depth, const MetresOf& metres_of, 
       if (!part_box.contains(x_ref)) continue;
       const cloud::Neighbor moved = reference.tree.nearest(x_ref, tau_m);
       if (!moved.found()) continue;
-      // The reference pixel that saw x_ref decides, else the voxels.
+      // A reference pixel that saw x_ref on the part adds it; one judged off
+      // (or not judged) leaves it to the voxels (reference_pixels.hpp).
       const PixelVerdict verdict = reference_verdict(seen, range, x_ref);
       if (verdict != PixelVerdict::kPart && !on_part(reference, part_flags, x_ref, moved, vote_radius_m)) continue;
       if (label == cloud::PixelLabel::kPerson) {

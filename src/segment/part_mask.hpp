@@ -35,9 +35,12 @@ struct PartMaskSettings {
   // IoU median: 0 0.819, 1.5 0.843, 2.2 0.844, 3.0 0.844 (every scene gains).
   double vote_radius_factor = 2.0;
   // The reference's own pixels carry the part flags, each judged on the
-  // frames' evidence (reference_pixels.hpp), and a frame's moved-back point
-  // takes the flag of the reference pixel it projects to where the depths
-  // agree. false: the voxels alone.
+  // frames' evidence (reference_pixels.hpp). A frame's moved-back point that
+  // projects to a reference pixel on the part, where the depths agree, is
+  // taken; one on a pixel judged off (or never judged) is left to the voxels,
+  // except that for a static-labelled pixel whose own point is nearer the
+  // reference, a reference pixel judged off says the static scene explains
+  // it. false: the voxels alone.
   bool reference_pixels = true;
 };
 

@@ -9,7 +9,9 @@ namespace artseg::segment {
 namespace {
 
 // Mask values while filling: kPredicted marks a pixel the splats cover,
-// kDropped one of those on the prediction's rim (both end as 255 or 0).
+// kCore one within rim_keep_radius_factor of a part point's projection (never
+// the rim), kDropped a predicted one on the prediction's rim (all end as 255
+// or 0).
 constexpr uint8_t kPart = 255;
 constexpr uint8_t kPredicted = 2;
 constexpr uint8_t kDropped = 3;

@@ -11,9 +11,13 @@
 // part when more frames say moved than stayed, off the part when more say
 // stayed; a frame saying both (a surface moving within itself) or neither
 // (hidden, under the person) says nothing, and without evidence the
-// voxels decide (on_part). A frame's moved-back point is then judged by the
-// reference pixel it projects to, where the reference's depth there agrees
-// with it; elsewhere the voxels decide as before.
+// voxels decide (on_part). A frame's moved-back point is then taken when the
+// reference pixel it projects to is part and the reference's depth there
+// agrees with it; otherwise the voxels decide as before (a pixel judged off
+// does not remove what the voxels take: measured, that cost the sliding door
+// and swivel_chair_kinect; see PartMaskSettings::reference_pixels for the one
+// place where it does). Pixels never judged (outside the part's box, or with
+// no reference point within tau) read as off.
 #pragma once
 
 #include <cstdint>
