@@ -42,6 +42,9 @@ inline DepthNearAt depth_near_at(const cloud::DepthView& depth, const ImagePixel
       } else if (centre) {
         beyond = difference_m > threshold_m;
       }
+      // On the surface, with the centre already read: nothing later changes the answer.
+      const bool centre_read = dv > 0 || (dv == 0 && du >= 0);
+      if (result.near == DepthNear::kOnSurface && centre_read) return result;
     }
   }
   if (result.near != DepthNear::kOnSurface && beyond) result.near = DepthNear::kBeyond;
