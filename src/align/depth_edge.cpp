@@ -30,4 +30,15 @@ bool mixed_depth_pixel(const geometry::PinholeCamera* camera, const cloud::Depth
   return measured > 0;
 }
 
+size_t drop_mixed_depth_queries(const geometry::PinholeCamera* camera, const cloud::DepthView& depth,
+                                const cloud::FrameCloud& cloud, Span<uint32_t> queries, size_t count, float jump_m) {
+  size_t kept = 0;
+  for (size_t slot = 0; slot < count && slot < queries.size(); ++slot) {
+    const uint32_t index = queries[slot];
+    if (mixed_depth_pixel(camera, depth, cloud.positions_m[index], jump_m)) continue;
+    queries[kept++] = index;
+  }
+  return kept;
+}
+
 }  // namespace artseg::align

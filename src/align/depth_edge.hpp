@@ -11,8 +11,13 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
+#include <cstdint>
+
+#include "cloud/frame_cloud.hpp"
 #include "cloud/image_view.hpp"
 #include "geometry/camera.hpp"
+#include "util/span.hpp"
 
 namespace artseg::align {
 
@@ -25,5 +30,15 @@ namespace artseg::align {
 // there is no image (camera == nullptr or depth.counts == nullptr).
 bool mixed_depth_pixel(const geometry::PinholeCamera* camera, const cloud::DepthView& depth, const Eigen::Vector3f& p,
                    float jump_m);
+
+// Keeps, in order, the queries[0, count) (indices into cloud.positions_m) that
+// are not on a mixed depth pixel of the frame that measured them
+// (mixed_depth_pixel with jump_m) and returns how many are kept. A query's own
+// frame and position do not change during an alignment, so screening them
+// once (the estimator does it when a frame is pushed; AlignFrame::
+// queries_screened) gives the pairs that testing every query in every
+// association gives.
+size_t drop_mixed_depth_queries(const geometry::PinholeCamera* camera, const cloud::DepthView& depth,
+                                const cloud::FrameCloud& cloud, Span<uint32_t> queries, size_t count, float jump_m);
 
 }  // namespace artseg::align

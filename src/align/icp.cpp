@@ -40,6 +40,7 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
   for (int a = 1; a < frame_count; ++a) {
     const AlignFrame& from = frames[static_cast<size_t>(a)];
     if (from.cloud == nullptr) continue;
+    const bool test_mixed = edge_jump > 0.0f && !from.queries_screened;
     for (int b = 0; b < frame_count; ++b) {
       if (b == a) continue;
       if (!all_pairs && b != 0 && std::abs(b - a) != 1) continue;
@@ -58,7 +59,7 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
       for (size_t slot = 0; slot < from.queries.size(); ++slot) {
         const uint32_t index = from.queries[slot];
         const Eigen::Vector3f& p = from.cloud->positions_m[index];
-        if (edge_jump > 0.0f && mixed_depth_pixel(from.camera, from.depth, p, edge_jump)) continue;
+        if (test_mixed && mixed_depth_pixel(from.camera, from.depth, p, edge_jump)) continue;
         if (check && hidden_in(to, seen_rotation * p + seen_translation, margin)) continue;
         const Eigen::Vector3f moved = rotation * p + translation;
         const cloud::Neighbor nn = to.cloud->tree.nearest(moved, static_cast<float>(gate_m), hint);

@@ -28,6 +28,10 @@ struct AlignFrame {
   // depth.counts == nullptr: neither.
   const geometry::PinholeCamera* camera = nullptr;
   cloud::DepthView depth;
+  // The queries on mixed depth pixels were dropped already, under the
+  // schedule's depth_edge_jump_m (drop_mixed_depth_queries): association does
+  // not test them again.
+  bool queries_screened = false;
 };
 
 struct IcpSchedule {
@@ -97,7 +101,8 @@ double gate_at(const IcpSchedule& schedule, int iteration);
 // visibility estimate, a query that this estimate moves behind the target
 // frame's measured surface by more than hidden_margin_m makes no pair there.
 // With depth_edge_jump_m > 0, a query on a mixed depth pixel of its own
-// frame (mixed_depth_pixel) makes no pair.
+// frame (mixed_depth_pixel) makes no pair (tested here unless the frame's
+// queries_screened says they were screened before).
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
                  double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
                  bool* truncated, const JointEstimate* visibility_estimate = nullptr,

@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "align/depth_edge.hpp"
 #include "align/icp.hpp"
 #include "cloud/labels.hpp"
 #include "cloud/queries.hpp"
@@ -304,6 +305,12 @@ artseg_status Estimator::push_frame(const uint16_t* depth, size_t stride_px, con
     const bool proxy = person_mask == nullptr && settings_.person_proxy.enabled;
     build_cloud(view, frame_person, &hand_m, slot.cloud, proxy);
     slot.query_count = cloud::select_queries(slot.cloud, settings_.query_voxel_m, voxels_, slot.queries);
+    if (settings_.icp.depth_edge_jump_m > 0.0) {
+      // The alignment's mixed-pixel rule, once per query (AlignFrame::queries_screened).
+      slot.query_count = align::drop_mixed_depth_queries(
+          &camera_, view_of(slot.depth.data(), static_cast<size_t>(camera_.width)), slot.cloud, slot.queries,
+          slot.query_count, static_cast<float>(settings_.icp.depth_edge_jump_m));
+    }
   }
   push_timing_.push_total_ms += elapsed_ms(clock_, start);
   return ARTSEG_OK;
@@ -417,6 +424,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     frame.camera = &camera_;
     frame.depth = view_of(slot.depth.data(), static_cast<size_t>(camera_.width));
     frame.queries = Span<const uint32_t>(slot.queries.data(), slot.query_count);
+    frame.queries_screened = true;  // at push_frame
     frame.hand_detected = slot.hand.detected;
     frame.hand_m = slot.hand.centroid_m.cast<float>();
     clouds[static_cast<size_t>(f)] = &slot.cloud;

@@ -86,3 +86,53 @@ TEST_CASE("a query on a mixed pixel makes no pair; the others do") {
   CHECK(pairs(static_cast<double>(kJumpM)) == 4);  // the mixed pixel 3 does not
   for (size_t k = 0; k < 4; ++k) CHECK(buffer[k].p_a_m.z() != Approx(2.15f));
 }
+
+TEST_CASE("queries screened once make the pairs that testing them in every association makes") {
+  const DepthRow row;
+  artseg::test::OwnedCloud reference, moved;
+  std::vector<uint32_t> queries;
+  for (int u : {1, 2, 3, 4, 5, 7, 9, 10}) {
+    reference.add(row.point(u), Vec3f(0.0f, 0.0f, -1.0f), false);
+    queries.push_back(static_cast<uint32_t>(moved.positions.size()));
+    moved.add(row.point(u), Vec3f(0.0f, 0.0f, -1.0f), true);
+  }
+  reference.finish();
+  moved.finish();
+  std::vector<uint32_t> screened = queries;
+  const size_t kept = drop_mixed_depth_queries(&row.camera, row.depth, moved.cloud,
+                                               Span<uint32_t>(screened.data(), screened.size()), screened.size(),
+                                               kJumpM);
+  // Dropped: the mixed pixel 3, the spike 9, and 10 at the image's border,
+  // judged on its one neighbour (the spike); kept: 1, 2, 4, 5, 7.
+  CHECK(kept == 5);
+  for (size_t k = 0; k < kept; ++k) {
+    CHECK_FALSE(mixed_depth_pixel(&row.camera, row.depth, moved.positions[screened[k]], kJumpM));
+  }
+  std::vector<AlignFrame> frames(2);
+  frames[0].cloud = &reference.cloud;
+  frames[1].cloud = &moved.cloud;
+  frames[1].camera = &row.camera;
+  frames[1].depth = row.depth;
+  JointEstimate estimate;
+  estimate.joint = artseg::geometry::Joint::prismatic(Vec3(0.0, 0.0, -1.0));
+  estimate.frame_count = 2;
+  std::vector<Correspondence> tested(64), once(64);
+  const auto pairs = [&](const std::vector<uint32_t>& q, size_t n, bool is_screened, std::vector<Correspondence>& out) {
+    frames[1].queries = Span<const uint32_t>(q.data(), n);
+    frames[1].queries_screened = is_screened;
+    bool truncated = false;
+    return associate(Span<const AlignFrame>(frames.data(), frames.size()), estimate, false, 0.5, 0.2f, false,
+                     Span<Correspondence>(out.data(), out.size()), &truncated, nullptr, 0.0,
+                     static_cast<double>(kJumpM));
+  };
+  const size_t n_tested = pairs(queries, queries.size(), false, tested);
+  const size_t n_once = pairs(screened, kept, true, once);
+  REQUIRE(n_tested == kept);
+  REQUIRE(n_once == n_tested);
+  for (size_t k = 0; k < n_once; ++k) {
+    CHECK(once[k].p_a_m == tested[k].p_a_m);
+    CHECK(once[k].q_b_m == tested[k].q_b_m);
+    CHECK(once[k].weight == tested[k].weight);
+  }
+}
+
