@@ -118,7 +118,7 @@ Neighbor KdTree::nearest(const Vec3f& query, float max_distance_m) const {
 Neighbor KdTree::nearest(const Vec3f& query, float max_distance_m, int32_t hint) const {
   const float max2 = max_distance_m * max_distance_m;
   if (hint >= 0 && static_cast<size_t>(hint) < count_) {
-    const float hint2 = (positions_[static_cast<size_t>(hint)] - query).squaredNorm();
+    const float hint2 = point_distance2(positions_[static_cast<size_t>(hint)], query);
     const float bound2 = hint2 * kHintMargin + kHintFloor;
     if (bound2 < max2) {
       // The answer is at most as far as the hint, so below bound2 < max2: the
@@ -143,6 +143,9 @@ Neighbor KdTree::nearest_below(const Vec3f& query, float bound2) const {
   if (count_ == 0) return best;
   const Eigen::Array4f query4 = box_query(query);
   if (box_distance2(nodes_[0], query4) > bound2 * kPruneMargin) return best;
+#if defined(__SSE2__)
+  const LaneQuery query_lanes(query);
+#endif
   struct Pending {
     size_t node, lo, hi;
     float box_d2;
@@ -165,16 +168,27 @@ Neighbor KdTree::nearest_below(const Vec3f& query, float bound2) const {
   };
   while (true) {
     if (hi - lo <= kLeafSize) {
-      for (size_t k = lo; k < hi; ++k) {
-        const uint32_t index = order_[k];
-        const float d2 = (positions_[index] - query).squaredNorm();
-        // Ties go to the lower index, so the answer does not depend on tree shape.
+      // Ties go to the lower index, so the answer does not depend on tree shape.
+      const auto offer = [&best](uint32_t index, float d2) {
         if (d2 < best.squared_distance_m2 ||
             (d2 == best.squared_distance_m2 && best.found() && static_cast<int32_t>(index) < best.index)) {
           best.squared_distance_m2 = d2;
           best.index = static_cast<int32_t>(index);
         }
+      };
+      size_t k = lo;
+#if defined(__SSE2__)
+      // Four points at a time (the same distances, leaf_distances.hpp); the
+      // lanes at most the best are offered in order, as the loop below would.
+      for (; k + 4 <= hi; k += 4) {
+        const __m128 d2 = lane_distance2(positions_, order_.data() + k, query_lanes);
+        if (lanes_at_most(d2, best.squared_distance_m2) == 0) continue;
+        alignas(16) float lane[4];
+        _mm_store_ps(lane, d2);
+        for (size_t l = 0; l < 4; ++l) offer(order_[k + l], lane[l]);
       }
+#endif
+      for (; k < hi; ++k) offer(order_[k], point_distance2(positions_[order_[k]], query));
       if (!resume()) return best;
       continue;
     }

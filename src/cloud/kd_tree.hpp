@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "cloud/leaf_distances.hpp"
 #include "util/span.hpp"
 
 namespace artseg::cloud {
@@ -96,6 +97,9 @@ class KdTree {
     const float reach2 = radius2 * kPruneMargin;
     const Eigen::Array4f query4 = box_query(query);
     if (box_distance2(nodes_[0], query4) > reach2) return;
+#if defined(__SSE2__)
+    const LaneQuery query_lanes(query);
+#endif
     struct Range {
       size_t node, lo, hi;
     };
@@ -104,9 +108,23 @@ class KdTree {
     size_t node = 0, lo = 0, hi = count_;
     while (true) {
       if (hi - lo <= kLeafSize) {  // a leaf
-        for (size_t k = lo; k < hi; ++k) {
+        size_t k = lo;
+#if defined(__SSE2__)
+        // Four points at a time, the same distances (leaf_distances.hpp), visited in order.
+        for (; k + 4 <= hi; k += 4) {
+          const __m128 d2 = lane_distance2(positions_, order_.data() + k, query_lanes);
+          const int within = lanes_at_most(d2, radius2);
+          if (within == 0) continue;
+          alignas(16) float lane[4];
+          _mm_store_ps(lane, d2);
+          for (size_t l = 0; l < 4; ++l) {
+            if ((within >> l) & 1) visit(order_[k + l], lane[l]);
+          }
+        }
+#endif
+        for (; k < hi; ++k) {
           const uint32_t index = order_[k];
-          const float d2 = (positions_[index] - query).squaredNorm();
+          const float d2 = point_distance2(positions_[index], query);
           if (d2 <= radius2) visit(index, d2);
         }
       } else {

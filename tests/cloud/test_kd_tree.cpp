@@ -9,6 +9,7 @@
 #include <nanoflann.hpp>
 
 #include "cloud/kd_tree.hpp"
+#include "cloud/leaf_distances.hpp"
 #include "support/random.hpp"
 
 using artseg::Span;
@@ -312,3 +313,37 @@ TEST_CASE("k-d tree nearest with a hint gives the answer without one (brute forc
     }
   }
 }
+
+TEST_CASE("the leaf's four-lane squared distances have the bits of Eigen's squaredNorm") {
+  std::mt19937_64 rng(77);
+  // Magnitudes from sub-millimetre to far beyond a room, so every rounding case is met.
+  std::vector<Vec3f> points;
+  for (float scale : {1e-4f, 0.01f, 1.0f, 3.0f, 1e3f}) {
+    artseg::test::Uniform<float> u(-scale, scale);
+    for (int k = 0; k < 4000; ++k) points.push_back(random_vec3f(u, rng));
+  }
+  std::vector<uint32_t> index(points.size());
+  for (size_t k = 0; k < index.size(); ++k) index[k] = static_cast<uint32_t>((k * 7919) % index.size());
+  artseg::test::Uniform<float> uq(-2.0f, 2.0f);
+  size_t compared = 0;
+  for (int trial = 0; trial < 16; ++trial) {
+    const Vec3f query = random_vec3f(uq, rng);
+    for (size_t k = 0; k + 4 <= index.size(); k += 4) {
+      float lanes[4];
+      if constexpr (kLeafLanes) {
+#if defined(__SSE2__)
+        _mm_storeu_ps(lanes, lane_distance2(points.data(), index.data() + k, LaneQuery(query)));
+#endif
+      } else {
+        for (size_t l = 0; l < 4; ++l) lanes[l] = point_distance2(points[index[k + l]], query);
+      }
+      for (size_t l = 0; l < 4; ++l) {
+        const float expected = (points[index[k + l]] - query).squaredNorm();
+        REQUIRE(std::memcmp(&lanes[l], &expected, sizeof expected) == 0);
+        ++compared;
+      }
+    }
+  }
+  CHECK(compared == 16 * points.size());
+}
+
