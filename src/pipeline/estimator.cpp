@@ -11,6 +11,7 @@
 #include "align/depth_edge.hpp"
 #include "align/icp.hpp"
 #include "cloud/labels.hpp"
+#include "cloud/mask_bits.hpp"
 #include "cloud/queries.hpp"
 #include "pipeline/segment_start.hpp"
 #include "segment/candidates.hpp"
@@ -187,15 +188,11 @@ void Estimator::store_frame(Slot& slot, const uint16_t* depth, size_t stride_px,
                 w * sizeof(uint16_t));
   }
   slot.has_person_mask = person_mask != nullptr;
-  std::fill(slot.person_bits.begin(), slot.person_bits.end(), uint8_t{0});
-  if (person_mask == nullptr) return;
-  for (int v = 0; v < camera_.height; ++v) {
-    for (int u = 0; u < camera_.width; ++u) {
-      if (person_mask[static_cast<size_t>(v) * mask_stride + static_cast<size_t>(u)] == 0) continue;
-      const size_t k = static_cast<size_t>(v) * w + static_cast<size_t>(u);
-      slot.person_bits[k / 8] = static_cast<uint8_t>(slot.person_bits[k / 8] | (1u << (k % 8)));
-    }
+  if (person_mask == nullptr) {
+    std::fill(slot.person_bits.begin(), slot.person_bits.end(), uint8_t{0});
+    return;
   }
+  cloud::pack_mask_bits(person_mask, mask_stride, camera_.width, camera_.height, slot.person_bits);
 }
 
 void Estimator::unpack_person(const Slot& slot, Span<uint8_t> out) const {

@@ -1,0 +1,56 @@
+#include "cloud/mask_bits.hpp"
+
+#include <algorithm>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace artseg::cloud {
+
+namespace {
+
+// The bits of eight mask bytes, the first in bit 0.
+uint8_t byte_of(const uint8_t* mask) {
+  unsigned byte = 0;
+  for (unsigned b = 0; b < 8; ++b) byte |= (mask[b] != 0 ? 1u : 0u) << b;
+  return static_cast<uint8_t>(byte);
+}
+
+}  // namespace
+
+void pack_mask_bits(const uint8_t* mask, size_t stride, int width, int height, Span<uint8_t> bits) {
+  std::fill(bits.begin(), bits.end(), uint8_t{0});
+  if (width <= 0 || height <= 0) return;
+  const auto w = static_cast<size_t>(width);
+  if (w % 8 == 0) {
+    // Each row starts on a byte: eight pixels make one byte.
+    for (size_t v = 0; v < static_cast<size_t>(height); ++v) {
+      const uint8_t* row = mask + v * stride;
+      uint8_t* out = bits.data() + v * (w / 8);
+      size_t u = 0;
+#if defined(__SSE2__)
+      // movemask takes the top bit of each byte, the first in bit 0: of the
+      // cmpeq with 0, it is set where the pixel is 0.
+      const __m128i zero = _mm_setzero_si128();
+      for (; u + 16 <= w; u += 16) {
+        const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + u));
+        const auto set = static_cast<unsigned>(~_mm_movemask_epi8(_mm_cmpeq_epi8(x, zero))) & 0xffffu;
+        out[u / 8] = static_cast<uint8_t>(set & 0xffu);
+        out[u / 8 + 1] = static_cast<uint8_t>(set >> 8);
+      }
+#endif
+      for (; u < w; u += 8) out[u / 8] = byte_of(row + u);
+    }
+    return;
+  }
+  for (size_t v = 0; v < static_cast<size_t>(height); ++v) {
+    for (size_t u = 0; u < w; ++u) {
+      if (mask[v * stride + u] == 0) continue;
+      const size_t k = v * w + u;
+      bits[k / 8] = static_cast<uint8_t>(bits[k / 8] | (1u << (k % 8)));
+    }
+  }
+}
+
+}  // namespace artseg::cloud
