@@ -34,12 +34,36 @@ size_t pixel_of(const Sample& s, int width) {
 
 float depth_of(const Sample& s, const FrameInputs& in) { return in.table.metres(in.depth.at(s.u, s.v)); }
 
-// normal_at's table form, bit for bit (the same template), inlined into the
-// pass that sums the normals instead of called for every pixel.
-bool normal_here(const FrameInputs& in, const Sample& s, float depth_m, Vec3f& normal_out) {
+// GCC's -O2 heuristics kept normal_here a function called for every sample
+// (its prologue and epilogue were ~10 % of the normals' instructions).
+#if defined(__GNUC__)
+#define ARTSEG_FORCE_INLINE __attribute__((always_inline)) inline
+#define ARTSEG_NO_INLINE __attribute__((noinline))
+#else
+#define ARTSEG_FORCE_INLINE inline
+#define ARTSEG_NO_INLINE
+#endif
+
+// The normal of a sample whose window leaves the image (few pixels): a call.
+ARTSEG_NO_INLINE bool normal_near_border(const FrameInputs& in, const Sample& s, float depth_m, Vec3f& normal_out) {
   const DepthTable& table = in.table;
   const auto metres_of = [&table](uint16_t count) { return table.metres(count); };
-  return detail::normal_from(in.depth, metres_of, in.rays, s.u, s.v, depth_m, in.settings.normals, normal_out);
+  return detail::normal_in<false>(in.depth, metres_of, in.rays, s.u, s.v, depth_m, in.settings.normals, normal_out);
+}
+
+// normal_at's table form, bit for bit (the same template and the same
+// inside-the-image test as detail::normal_from), inlined into the pass that
+// sums the normals for the pixels whose whole window is in the image.
+ARTSEG_FORCE_INLINE bool normal_here(const FrameInputs& in, const Sample& s, float depth_m, Vec3f& normal_out) {
+  const int reach = in.settings.normals.half_window_px;
+  const int u = s.u;
+  const int v = s.v;
+  if (u >= reach && v >= reach && u < in.depth.width - reach && v < in.depth.height - reach) {
+    const DepthTable& table = in.table;
+    const auto metres_of = [&table](uint16_t count) { return table.metres(count); };
+    return detail::normal_in<true>(in.depth, metres_of, in.rays, u, v, depth_m, in.settings.normals, normal_out);
+  }
+  return normal_near_border(in, s, depth_m, normal_out);
 }
 
 // The slot of key in the table: its cell, or the empty slot where it goes.
@@ -207,6 +231,9 @@ void gather(const DepthView& depth, Span<const PixelLabel> labels, const RayTabl
   dynamic_run = SampleRun{samples, 1, dynamic_end, 1};
   static_run = SampleRun{samples + scratch.samples.size() - 1, -1, scratch.samples.size() - static_begin, 0};
 }
+
+#undef ARTSEG_FORCE_INLINE
+#undef ARTSEG_NO_INLINE
 
 }  // namespace
 
