@@ -1,7 +1,8 @@
 // The lookup table of one canonical Huffman code (RFC 1951 section 3.2.2) for
 // inflate: a primary table indexed by the next `primary_bits` input bits (the
-// code's bits arrive first-bit-lowest) gives the decoded entry at once; codes
-// longer than the primary index are decoded bit by bit from the code's counts
+// code's bits arrive first-bit-lowest) gives the decoded entry at once; a code
+// longer than the primary index has, in its first `primary_bits` bits, an entry
+// that points at a secondary table indexed by the next 15 - primary_bits bits
 // (rare: such a symbol has a frequency below 2^-primary_bits).
 #pragma once
 
@@ -21,7 +22,7 @@ inline constexpr uint32_t kLiteral = 0;  // also a code-length symbol
 inline constexpr uint32_t kLength = 1;   // value: base match length
 inline constexpr uint32_t kDistance = 1;  // value: base distance (distance alphabet)
 inline constexpr uint32_t kEndOfBlock = 2;
-inline constexpr uint32_t kLong = 3;     // a prefix of a code longer than the primary index
+inline constexpr uint32_t kLong = 3;     // a prefix of longer codes; value: its secondary table's offset
 inline constexpr uint32_t kInvalid = 4;  // no code (incomplete code, or symbol 286/287, 30/31)
 
 constexpr uint32_t make(uint32_t kind, uint32_t value, uint32_t extra_bits) {
@@ -36,27 +37,33 @@ constexpr uint32_t value(uint32_t e) { return e >> 16; }
 struct HuffmanDecodeTable {
   static constexpr int kMaxPrimaryBits = 11;
   static constexpr int kMaxSymbols = deflate_format::kLiteralLengthSymbols;
+  // A secondary table per distinct primary prefix of the long codes: at most
+  // one per symbol, each of 2^(15 - primary_bits) entries (the largest case:
+  // 288 literal/length symbols at 11 primary bits; distances, 32 at 9 bits, need 2,048).
+  static constexpr size_t kSecondaryEntries = size_t{kMaxSymbols} << (deflate_format::kMaxCodeBits - kMaxPrimaryBits);
 
   int primary_bits = 0;
   std::array<uint32_t, size_t{1} << kMaxPrimaryBits> primary{};
-  // For the bit-by-bit path: codes per length, symbols in canonical order, and
-  // each symbol's entry (without its code length).
-  std::array<uint16_t, deflate_format::kMaxCodeBits + 1> count{};
-  std::array<uint16_t, kMaxSymbols> sorted{};
-  const uint32_t* symbol_entries = nullptr;
+  // Filled only where a kLong entry points (not zeroed: written before read).
+  std::array<uint32_t, kSecondaryEntries> secondary;
 };
 
 // Builds the table of the code with the given lengths (0 = symbol unused) of
 // `symbols` symbols. CodecError if the lengths over-subscribe the code space,
 // or leave part of it unused while more than one symbol has a code (an
 // incomplete code; zero or one code is allowed, and a missing code is an error
-// only when the data uses it). `symbol_entries` outlives the table.
+// only when the data uses it). Entries are symbol_entries[symbol] with the
+// code length in bits 0-7.
 void build_huffman_decode_table(HuffmanDecodeTable& table, const uint8_t* lengths, int symbols, int primary_bits,
                                 const uint32_t* symbol_entries, const char* alphabet);
 
-// The entry of a code longer than the primary index, decoded bit by bit from
-// `bits` (the next input bits, first bit lowest); its code length is filled in.
-// An entry of kind kInvalid if no code matches.
-uint32_t decode_long_code(const HuffmanDecodeTable& table, uint64_t bits);
+// The entry of a code longer than the primary index, whose primary entry is
+// `prefix_entry` (kind kLong), from `bits` (the next input bits, first bit
+// lowest); its code length is filled in. An entry of kind kInvalid if no code matches.
+inline uint32_t decode_long_code(const HuffmanDecodeTable& table, uint32_t prefix_entry, uint64_t bits) {
+  const unsigned secondary_bits = static_cast<unsigned>(deflate_format::kMaxCodeBits - table.primary_bits);
+  const size_t index = static_cast<size_t>((bits >> table.primary_bits) & ((uint64_t{1} << secondary_bits) - 1));
+  return table.secondary[huffman_entry::value(prefix_entry) + index];
+}
 
 }  // namespace artseg::io

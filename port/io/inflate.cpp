@@ -131,7 +131,7 @@ class Inflater {
   // The next entry of `table` (the bit buffer holds >= 15 bits), consumed.
   uint32_t decode(const HuffmanDecodeTable& table) {
     uint32_t e = table.primary[static_cast<size_t>(bits_ & ((uint64_t{1} << table.primary_bits) - 1))];
-    if (he::kind(e) == he::kLong) e = decode_long_code(table, bits_);
+    if (he::kind(e) == he::kLong) e = decode_long_code(table, e, bits_);
     take(he::code_bits(e));
     return e;
   }
@@ -235,6 +235,8 @@ class Inflater {
 
   // The hot loop works on local copies of the bit buffer and the pointers: a
   // store through the uint8_t output may alias any member, locals it cannot.
+  // Depth images are nearly all literals (a 512x424 frame: ~400,000 literals,
+  // ~6,000 matches), so a refill serves up to three literals.
   void huffman_block(const HuffmanDecodeTable& literal_length, const HuffmanDecodeTable& distance) {
     const uint32_t* const lit_table = literal_length.primary.data();
     const uint32_t* const dist_table = distance.primary.data();
@@ -247,8 +249,8 @@ class Inflater {
     unsigned count = bit_count_;
     const uint8_t* in = in_;
     uint8_t* out = out_;
-    for (;;) {
-      // >= 56 bits: a length code, its extra bits, a distance code and its extra bits.
+    // Fills the bit buffer to >= 56 bits (any count below 64 may be refilled).
+    const auto refill_local = [&] {
       if (in_end - in >= 8) {
         bits |= load_le64(in) << count;
         in += (63 - count) >> 3;
@@ -258,26 +260,50 @@ class Inflater {
         refill();
         bits = bits_, count = bit_count_, in = in_;
       }
+    };
+    // The next literal/length entry, consumed (the buffer holds >= 15 bits).
+    const auto next_literal_length = [&] {
       uint32_t e = lit_table[bits & lit_mask];
-      if (he::kind(e) == he::kLong) e = decode_long_code(literal_length, bits);
+      if (he::kind(e) == he::kLong) e = decode_long_code(literal_length, e, bits);
       bits >>= he::code_bits(e);
       count -= he::code_bits(e);
-      const uint32_t kind = he::kind(e);
-      if (kind == he::kLiteral) {
-        if (out == out_end) throw CodecError("deflate stream holds more data than expected");
+      return e;
+    };
+    // The longest codes are 15 bits: after a refill to 56 bits, three codes fit.
+    constexpr int kLiteralsPerRefill = 3;
+    for (;;) {
+      refill_local();
+      uint32_t e = next_literal_length();
+      if (he::kind(e) == he::kLiteral) {
+        if (out_end - out < kLiteralsPerRefill) {
+          if (out == out_end) throw CodecError("deflate stream holds more data than expected");
+          *out++ = static_cast<uint8_t>(he::value(e));
+          continue;
+        }
         *out++ = static_cast<uint8_t>(he::value(e));
-        continue;
+        e = next_literal_length();  // >= 41 bits were left
+        if (he::kind(e) == he::kLiteral) {
+          *out++ = static_cast<uint8_t>(he::value(e));
+          e = next_literal_length();  // >= 26 bits were left
+          if (he::kind(e) == he::kLiteral) {
+            *out++ = static_cast<uint8_t>(he::value(e));
+            continue;
+          }
+        }
       }
-      if (kind != he::kLength) {
-        if (kind == he::kEndOfBlock) break;
+      if (he::kind(e) != he::kLength) {
+        if (he::kind(e) == he::kEndOfBlock) break;
         throw CodecError("invalid literal/length code in deflate data");
       }
+      // The length's extra bits, the distance code and its extra bits: <= 5 + 15 + 13.
+      constexpr unsigned kMatchTailBits = 33;
+      if (count < kMatchTailBits) refill_local();
       const unsigned length_extra = he::extra_bits(e);
       const size_t length = he::value(e) + static_cast<size_t>(bits & ((uint64_t{1} << length_extra) - 1));
       bits >>= length_extra;
       count -= length_extra;
       uint32_t d = dist_table[bits & dist_mask];
-      if (he::kind(d) == he::kLong) d = decode_long_code(distance, bits);
+      if (he::kind(d) == he::kLong) d = decode_long_code(distance, d, bits);
       bits >>= he::code_bits(d);
       count -= he::code_bits(d);
       if (he::kind(d) != he::kDistance) throw CodecError("invalid distance code in deflate data");

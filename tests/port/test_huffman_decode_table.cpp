@@ -1,0 +1,125 @@
+// The inflate lookup table (primary entries plus secondary tables for codes
+// longer than the primary index) against a bit-by-bit canonical decoder
+// (RFC 1951 section 3.2.2, the form inflate used before the secondary tables),
+// for every 15-bit input, on random complete codes up to 15 bits long; and
+// inflate on a stream whose literals have such long codes and end at the very
+// end of the output (the three-literals-per-refill path's last bytes).
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <vector>
+
+#include "io/deflate.hpp"
+#include "io/huffman_code_lengths.hpp"
+#include "io/huffman_decode_table.hpp"
+#include "io/inflate.hpp"
+
+namespace artseg {
+namespace {
+
+namespace he = io::huffman_entry;
+constexpr int kMaxBits = io::deflate_format::kMaxCodeBits;
+
+// The symbol and code length of the code at the start of `bits` (first bit
+// lowest), read one bit at a time; symbol -1 if no code matches.
+std::pair<int, int> decode_bit_by_bit(const std::vector<uint8_t>& lengths, uint32_t bits) {
+  std::vector<int> count(kMaxBits + 1, 0);
+  for (uint8_t len : lengths) ++count[len];
+  count[0] = 0;
+  std::vector<int> sorted;
+  for (int len = 1; len <= kMaxBits; ++len) {
+    for (size_t s = 0; s < lengths.size(); ++s) {
+      if (lengths[s] == len) sorted.push_back(static_cast<int>(s));
+    }
+  }
+  int code = 0, first = 0, index = 0;
+  for (int len = 1; len <= kMaxBits; ++len) {
+    code |= static_cast<int>(bits & 1u);
+    bits >>= 1;
+    if (code - first < count[static_cast<size_t>(len)]) return {sorted[static_cast<size_t>(index + code - first)], len};
+    index += count[static_cast<size_t>(len)];
+    first = (first + count[static_cast<size_t>(len)]) << 1;
+    code <<= 1;
+  }
+  return {-1, 0};
+}
+
+// Frequencies falling geometrically (some symbols unused): long codes.
+std::vector<uint32_t> skewed_frequencies(std::mt19937_64& rng, int symbols, double ratio) {
+  std::vector<uint32_t> freq(static_cast<size_t>(symbols));
+  std::uniform_real_distribution<double> jitter(0.5, 1.5);
+  std::uniform_int_distribution<int> unused(0, 9);
+  double f = 1e9;
+  for (uint32_t& x : freq) {
+    x = unused(rng) == 0 ? 0u : static_cast<uint32_t>(1.0 + f * jitter(rng));
+    f *= ratio;
+  }
+  std::shuffle(freq.begin(), freq.end(), rng);
+  return freq;
+}
+
+TEST_CASE("Huffman decode table: every 15-bit input decodes as the bit-by-bit canonical decoder does") {
+  std::mt19937_64 rng(1205);
+  struct Alphabet {
+    int symbols;
+    int primary_bits;
+  };
+  for (const Alphabet a : {Alphabet{288, 11}, Alphabet{32, 9}, Alphabet{19, 7}}) {
+    std::vector<uint32_t> entries(static_cast<size_t>(a.symbols));
+    for (size_t s = 0; s < entries.size(); ++s) entries[s] = he::make(he::kLiteral, static_cast<uint32_t>(s), 0);
+    int longest_seen = 0;
+    for (int trial = 0; trial < 12; ++trial) {
+      const double ratio = 0.55 + 0.03 * trial;
+      const int max_bits = a.symbols == 19 ? 7 : kMaxBits;
+      const std::vector<uint32_t> freq = skewed_frequencies(rng, a.symbols, ratio);
+      std::vector<uint8_t> lengths(static_cast<size_t>(a.symbols));
+      io::huffman_code_lengths(freq.data(), a.symbols, max_bits, lengths.data());
+      int longest = 0;
+      for (uint8_t len : lengths) longest = std::max(longest, static_cast<int>(len));
+      longest_seen = std::max(longest_seen, longest);
+      CAPTURE(a.symbols, trial, longest);
+      io::HuffmanDecodeTable table;
+      io::build_huffman_decode_table(table, lengths.data(), a.symbols, a.primary_bits, entries.data(), "test");
+      for (uint32_t bits = 0; bits < (1u << kMaxBits); ++bits) {
+        uint32_t e = table.primary[bits & ((1u << a.primary_bits) - 1)];
+        if (he::kind(e) == he::kLong) e = io::decode_long_code(table, e, bits);
+        const auto [symbol, len] = decode_bit_by_bit(lengths, bits);
+        if (symbol < 0) {
+          REQUIRE(he::kind(e) == he::kInvalid);
+        } else {
+          REQUIRE(he::kind(e) == he::kLiteral);
+          REQUIRE(static_cast<int>(he::value(e)) == symbol);
+          REQUIRE(static_cast<int>(he::code_bits(e)) == len);
+        }
+      }
+    }
+    // The secondary tables were exercised (the code-length alphabet, at most 7 bits, has none).
+    if (a.symbols != 19) CHECK(longest_seen > a.primary_bits);
+  }
+}
+
+TEST_CASE("inflate: literals with 12-15 bit codes, to the last byte of the output") {
+  std::mt19937_64 rng(1206);
+  // Byte b with probability ~ 0.6^b: the rare bytes get the longest codes.
+  std::geometric_distribution<int> geometric(0.4);
+  for (size_t size : {1u, 2u, 3u, 4u, 5u, 1000u, 65537u, 200003u}) {
+    std::vector<uint8_t> data(size);
+    for (uint8_t& b : data) b = static_cast<uint8_t>(std::min(255, geometric(rng)));
+    std::vector<uint8_t> stream;
+    io::deflate(data.data(), data.size(), stream);
+    std::vector<uint8_t> out(size);
+    const io::InflateResult r = io::inflate(stream.data(), stream.size(), out.data(), out.size());
+    CAPTURE(size);
+    CHECK(r.bytes_out == size);
+    CHECK(r.bytes_in == stream.size());
+    CHECK(out == data);
+    // One byte short: the last literal has no room.
+    if (size > 0) {
+      std::vector<uint8_t> short_out(size - 1);
+      CHECK_THROWS(io::inflate(stream.data(), stream.size(), short_out.data(), short_out.size()));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace artseg
