@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "app/held_frames.hpp"
 #include "app/posix_clock.hpp"
 #include "io/io_error.hpp"
 #include "io/openpose_keypoints.hpp"
@@ -83,6 +84,7 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
   }
   const size_t frame_count = manifest.frame_indices.size();
   run.hand_track_px.reserve(frame_count);
+  HeldFrames held(options.compute_masks ? frame_count : 0, options.held_frame_bytes);
   for (size_t k = 0; k < frame_count; ++k) {
     const io::Frame frame = io::read_frame(dir, manifest, manifest.frame_indices[k], parts);
     report(options, "reading frames", k + 1, frame_count);
@@ -98,6 +100,7 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
       run.result = failure(status, "frame " + std::to_string(manifest.frame_indices[k]));
       return run;
     }
+    if (options.compute_masks) held.hold(k, frame.depth, with_mask ? &*frame.person_mask : nullptr);
   }
   report(options, "estimating", 1, 1);
   status = artseg_estimate(estimator.get(), &run.c_result);
@@ -132,6 +135,7 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
   }
   if (options.compute_masks) {
     const auto w = static_cast<size_t>(camera.width);
+    std::vector<uint8_t> person_values;
     for (size_t k = 0; k < frame_count; ++k) {
       report(options, "computing masks", k + 1, frame_count);
       io::MaskImage mask;
@@ -139,14 +143,22 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
       mask.height = static_cast<int>(camera.height);
       mask.values.assign(w * camera.height, 0);
       status = artseg_frame_mask(estimator.get(), k, mask.values.data(), w);
-      if (status == ARTSEG_ERR_FRAME_NOT_BUFFERED) {
-        // Hand the frame in again: memory stays bounded however long the recording.
+      if (status == ARTSEG_ERR_FRAME_NOT_BUFFERED && held.held(k)) {
+        // Hand the frame in again, as decoded when it was pushed.
+        const bool with_mask = held.has_person_mask(k);
+        if (with_mask) held.person_mask(k, person_values);
+        status = artseg_mask_from_depth(estimator.get(), held.depth(k).counts.data(), w,
+                                        with_mask ? person_values.data() : nullptr, w, r.states[k],
+                                        mask.values.data(), w);
+      } else if (status == ARTSEG_ERR_FRAME_NOT_BUFFERED) {
+        // Not held (beyond the budget): read it again.
         const io::Frame frame = io::read_frame(dir, manifest, manifest.frame_indices[k], parts);
         const bool with_mask = options.use_person_masks && frame.person_mask.has_value();
         status = artseg_mask_from_depth(estimator.get(), frame.depth.counts.data(), w,
                                         with_mask ? frame.person_mask->values.data() : nullptr, w,
                                         r.states[k], mask.values.data(), w);
       }
+      held.release(k);
       if (status != ARTSEG_OK) {
         run.result = failure(status, "mask of frame " + std::to_string(manifest.frame_indices[k]));
         return run;

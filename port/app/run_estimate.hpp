@@ -1,7 +1,8 @@
 // A recording on disk -> the estimator (C API) -> an artseg-result/1 in memory.
-// Frames are read one at a time, so memory stays bounded however long the
-// recording is; frames the estimator no longer buffers are read again for
-// their masks.
+// Frames are read one at a time; the mask stage gets the frames the estimator
+// no longer buffers from what was decoded when they were pushed (HeldFrames,
+// within held_frame_bytes), and reads again only those beyond that budget, so
+// memory stays bounded however long the recording is.
 #pragma once
 
 #include <array>
@@ -18,6 +19,9 @@ struct EstimateOptions {
   artseg_config_t config{};        // artseg_config_default() unless changed
   bool use_person_masks = true;    // false: ignore the recording's person masks
   bool compute_masks = true;       // false: states only (no masks in the result)
+  // The most the decoded frames kept for the mask stage may take (depth and
+  // person-mask bits): 16 MiB holds 36 Kinect v2 frames (461 KB each), 21 Azure ones.
+  size_t held_frame_bytes = size_t{16} << 20;
   // Progress: called with a stage name and (done, total) counts: "reading
   // background", "reading frames" (k of N read), "estimating", "computing masks".
   std::function<void(const char* stage, size_t done, size_t total)> progress;
