@@ -5,6 +5,10 @@
 #include <cstring>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "io/codec_error.hpp"
 #include "io/png_format.hpp"
 
@@ -74,15 +78,55 @@ void unfilter_left_any(uint8_t type, uint8_t* row, const uint8_t* prior, size_t 
   }
 }
 
+// Up: each byte plus the one above (16 at a time with SSE2; byte adds wrap the same way).
+void unfilter_up(uint8_t* row, const uint8_t* prior, size_t n) {
+  size_t i = 0;
+#if defined(__SSE2__)
+  for (; i + 16 <= n; i += 16) {
+    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + i));
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(prior + i));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(row + i), _mm_add_epi8(x, b));
+  }
+#endif
+  for (; i < n; ++i) row[i] = add(row[i], prior[i]);
+}
+
+#if defined(__SSE2__)
+// Sub of 8- and 16-bit greyscale rows (bpp 1 or 2, n >= 16): row[i] +=
+// row[i - bpp] is a running sum per byte position modulo bpp, taken 16 bytes
+// at a time: the block's running sums by shifted adds (bpp, 2 bpp, 4 bpp, ...
+// bytes), plus the last pixel of the block before. Byte adds wrap modulo 256,
+// so the order of the additions does not change a byte.
+void unfilter_sub_sse2(uint8_t* row, size_t n, size_t bpp) {
+  __m128i carry = _mm_setzero_si128();  // the first pixel has no left neighbour
+  size_t i = 0;
+  for (; i + 16 <= n; i += 16) {
+    __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + i));
+    if (bpp == 1) x = _mm_add_epi8(x, _mm_slli_si128(x, 1));
+    x = _mm_add_epi8(x, _mm_slli_si128(x, 2));
+    x = _mm_add_epi8(x, _mm_slli_si128(x, 4));
+    x = _mm_add_epi8(x, _mm_slli_si128(x, 8));
+    x = _mm_add_epi8(x, carry);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(row + i), x);
+    // The block's last pixel in every pixel position, for the next block.
+    const __m128i last = bpp == 1 ? _mm_unpackhi_epi8(x, x) : x;  // bpp 1: byte 15 doubled into word 7
+    carry = _mm_shuffle_epi32(_mm_shufflehi_epi16(last, 0xFF), 0xFF);  // word 7 everywhere
+  }
+  for (; i < n; ++i) row[i] = add(row[i], row[i - bpp]);
+}
+#endif
+
 }  // namespace
 
 void unfilter_row(uint8_t type, uint8_t* row, const uint8_t* prior, size_t n, size_t bpp) {
   switch (type) {
     case pf::kFilterNone: return;
-    case pf::kFilterUp:
-      for (size_t i = 0; i < n; ++i) row[i] = add(row[i], prior[i]);
-      return;
+    case pf::kFilterUp: return unfilter_up(row, prior, n);
     case pf::kFilterSub:
+#if defined(__SSE2__)
+      if ((bpp == 1 || bpp == 2) && n >= 16) return unfilter_sub_sse2(row, n, bpp);
+#endif
+      [[fallthrough]];
     case pf::kFilterAverage:
     case pf::kFilterPaeth:
       // Rows of 8 and 16-bit samples are whole pixels; other rows take the general loop.

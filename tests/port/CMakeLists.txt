@@ -20,6 +20,7 @@ artseg_add_test(test_port_png
   test_png_checksums.cpp
   test_png_deflate.cpp
   test_huffman_decode_table.cpp
+  test_png_unfilter.cpp
   test_png_decode.cpp
   test_png_corrupt.cpp)
 target_link_libraries(test_port_png PRIVATE artseg_port ArtsegOpenCV::imgcodecs)
