@@ -116,6 +116,20 @@ void unfilter_sub_sse2(uint8_t* row, size_t n, size_t bpp) {
 }
 #endif
 
+// Whether row[0, n) is all zeros (with SSE2, 16 bytes ORed at a time).
+bool all_zero(const uint8_t* row, size_t n) {
+  size_t i = 0;
+#if defined(__SSE2__)
+  __m128i any = _mm_setzero_si128();
+  for (; i + 16 <= n; i += 16) any = _mm_or_si128(any, _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + i)));
+  if (_mm_movemask_epi8(_mm_cmpeq_epi8(any, _mm_setzero_si128())) != 0xFFFF) return false;
+#endif
+  for (; i < n; ++i) {
+    if (row[i] != 0) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void unfilter_row(uint8_t type, uint8_t* row, const uint8_t* prior, size_t n, size_t bpp) {
@@ -166,7 +180,7 @@ void filter_row(uint8_t type, const uint8_t* row, const uint8_t* prior, size_t n
 uint8_t choose_filter(const uint8_t* row, const uint8_t* prior, size_t n, size_t bpp, uint8_t* out) {
   // A row of zeros (None) or a copy of the one above (Up) sums to 0, which no
   // filter beats: most rows of a mask. Checked first, by a cheap comparison.
-  if (std::all_of(row, row + n, [](uint8_t x) { return x == 0; })) {
+  if (all_zero(row, n)) {
     filter_row(pf::kFilterNone, row, prior, n, bpp, out);
     return pf::kFilterNone;
   }
