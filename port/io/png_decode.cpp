@@ -4,6 +4,10 @@
 #include <memory>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "io/codec_error.hpp"
 #include "io/crc32.hpp"
 #include "io/deflate_format.hpp"
@@ -178,7 +182,15 @@ void unfilter_into(const PngInfo& info, uint8_t* raw, PngImage& image) {
     uint16_t* out = image.samples16.data();
     for (size_t v = 0; v < info.height; ++v) {
       const uint8_t* row = raw + v * stride + 1;
-      for (size_t i = 0; i < samples_per_row; ++i) out[i] = static_cast<uint16_t>(row[2 * i] << 8 | row[2 * i + 1]);
+      size_t i = 0;
+#if defined(__SSE2__)
+      // Eight big-endian samples at a time: each 16-bit lane's two bytes swapped.
+      for (; i + 8 <= samples_per_row; i += 8) {
+        const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + 2 * i));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm_or_si128(_mm_slli_epi16(x, 8), _mm_srli_epi16(x, 8)));
+      }
+#endif
+      for (; i < samples_per_row; ++i) out[i] = static_cast<uint16_t>(row[2 * i] << 8 | row[2 * i + 1]);
       out += samples_per_row;
     }
   } else {
