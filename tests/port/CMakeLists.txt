@@ -6,7 +6,8 @@ artseg_add_test(test_port_io
   test_trajectory_file.cpp
   test_mutated_inputs.cpp
   test_recording_perf.cpp
-  test_push_order.cpp)
+  test_push_order.cpp
+  test_held_frames.cpp)
 # OpenCV is linked here only as an oracle (what does OpenCV itself read back?).
 find_package(ArtsegOpenCV REQUIRED)
 target_link_libraries(test_port_io PRIVATE artseg_port ArtsegOpenCV::imgcodecs)
@@ -18,6 +19,8 @@ target_compile_definitions(test_port_io PRIVATE
 artseg_add_test(test_port_png
   test_png_checksums.cpp
   test_png_deflate.cpp
+  test_huffman_decode_table.cpp
+  test_png_unfilter.cpp
   test_png_decode.cpp
   test_png_corrupt.cpp)
 target_link_libraries(test_port_png PRIVATE artseg_port ArtsegOpenCV::imgcodecs)
