@@ -1,8 +1,8 @@
 #include "align/alignment_problem.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
-#include <cstring>
 #include <utility>
 
 #if defined(__SSE2__)
@@ -12,9 +12,6 @@
 namespace artseg::align {
 
 namespace {
-
-// Equal bits: the same motion (0.0 and -0.0 are kept apart).
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 using Mat36 = Eigen::Matrix<double, 3, 6>;
 using Mat66 = Eigen::Matrix<double, 6, 6>;
@@ -203,24 +200,40 @@ void AlignmentProblem::evaluate(const Params& params, solve::Linearization& lin)
 }
 
 void AlignmentProblem::evaluate_cost(const Params& params, solve::Linearization& lin) const {
-  bool have_motion = false;
-  double motion_delta = 0.0;
-  geometry::RigidMotion motion;
-  for (const Correspondence& c : pairs_) {
-    const double delta = params.states_m_or_rad[c.frame_b] - params.states_m_or_rad[c.frame_a];
-    if (!have_motion || !same_bits(delta, motion_delta)) {
-      motion = geometry::joint_motion(params.joint, delta);
-      motion_delta = delta;
-      have_motion = true;
+  // Per group of pairs sharing a frame pair and a loss: one motion, then the
+  // squared norms of up to kBatch pairs, then their costs in one run
+  // (Linearization::add_costs). The same expressions, and the costs summed
+  // in pair order: the bits of one add_cost per pair (test_alignment_problem).
+  constexpr size_t kBatch = 64;
+  double squared[kBatch];
+  double weights[kBatch];
+  size_t begin = 0;
+  while (begin < pairs_.size()) {
+    const Correspondence& first = pairs_[begin];
+    size_t end = begin + 1;
+    while (end < pairs_.size() && pairs_[end].frame_a == first.frame_a && pairs_[end].frame_b == first.frame_b &&
+           pairs_[end].loss_group == first.loss_group) {
+      ++end;
     }
-    const Vec3 r = motion.apply(c.p_a_m.cast<double>()) - c.q_b_m.cast<double>();
-    const solve::RobustLoss& loss = losses_[c.loss_group];
-    const double weight = static_cast<double>(c.weight);
-    if (c.normal_b.squaredNorm() > 0.5f) {
-      lin.add_cost(Eigen::Matrix<double, 1, 1>(c.normal_b.cast<double>().dot(r)), loss, weight);
-    } else {
-      lin.add_cost(Eigen::Matrix<double, 3, 1>(r), loss, weight);
+    const double delta = params.states_m_or_rad[first.frame_b] - params.states_m_or_rad[first.frame_a];
+    const geometry::RigidMotion motion = geometry::joint_motion(params.joint, delta);
+    const solve::RobustLoss& loss = losses_[first.loss_group];
+    for (size_t chunk = begin; chunk < end; chunk += kBatch) {
+      const size_t count = std::min(kBatch, end - chunk);
+      for (size_t i = 0; i < count; ++i) {
+        const Correspondence& c = pairs_[chunk + i];
+        const Vec3 r = motion.apply(c.p_a_m.cast<double>()) - c.q_b_m.cast<double>();
+        if (c.normal_b.squaredNorm() > 0.5f) {
+          const double s = c.normal_b.cast<double>().dot(r);
+          squared[i] = s * s;
+        } else {
+          squared[i] = r.squaredNorm();
+        }
+        weights[i] = static_cast<double>(c.weight);
+      }
+      lin.add_costs(squared, weights, count, loss);
     }
+    begin = end;
   }
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 
 #include <Eigen/Core>
@@ -117,6 +118,23 @@ class Linearization {
                 double weight = 1.0) {
     cost_ += 0.5 * weight * loss.evaluate(residual.squaredNorm()).rho;
     ++residual_count_;
+  }
+
+  // The same as add_cost for `count` residual blocks in turn, given their
+  // squared norms and weights: the loss's kind is read once, and the loop
+  // holds little else, so nothing is kept across each logarithm's call
+  // (the cost-only passes of the LM are a run of these). Identical sums:
+  // cost += 0.5 * weight * rho(s), block by block.
+  void add_costs(const double* squared_norms, const double* weights, size_t count, const RobustLoss& loss) {
+    double cost = cost_;
+    if (loss.kind == LossKind::kCauchy) {
+      const double c2 = loss.scale * loss.scale;
+      for (size_t k = 0; k < count; ++k) cost += 0.5 * weights[k] * (c2 * std::log1p(squared_norms[k] / c2));
+    } else {
+      for (size_t k = 0; k < count; ++k) cost += 0.5 * weights[k] * loss.evaluate(squared_norms[k]).rho;
+    }
+    cost_ = cost;
+    residual_count_ += static_cast<int>(count);
   }
 
   double cost() const { return cost_; }

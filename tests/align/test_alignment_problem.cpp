@@ -280,3 +280,83 @@ TEST_CASE("alignment normal equations are bit-identical to the general six-colum
     }
   }
 }
+
+namespace {
+
+// The cost-only pass as it was before est12 batched it: one add_cost per
+// pair, the motion made anew whenever the state difference's bits change.
+double per_pair_cost(Span<const Correspondence> pairs, const artseg::solve::RobustLoss (&losses)[2],
+                     const JointEstimate& params, int dim, int& residual_count) {
+  artseg::solve::Linearization lin(dim, false);
+  for (const Correspondence& c : pairs) {
+    const double delta = params.states_m_or_rad[c.frame_b] - params.states_m_or_rad[c.frame_a];
+    const artseg::geometry::RigidMotion motion = artseg::geometry::joint_motion(params.joint, delta);
+    const Vec3 r = motion.apply(c.p_a_m.cast<double>()) - c.q_b_m.cast<double>();
+    const artseg::solve::RobustLoss& loss = losses[c.loss_group];
+    const double weight = static_cast<double>(c.weight);
+    if (c.normal_b.squaredNorm() > 0.5f) {
+      lin.add_cost(Eigen::Matrix<double, 1, 1>(c.normal_b.cast<double>().dot(r)), loss, weight);
+    } else {
+      lin.add_cost(Eigen::Matrix<double, 3, 1>(r), loss, weight);
+    }
+  }
+  residual_count = lin.residual_count();
+  return lin.cost();
+}
+
+}  // namespace
+
+TEST_CASE("alignment cost-only pass is bit-identical to one add_cost per pair", "[cost]") {
+  std::mt19937_64 rng(1212);
+  for (JointType type : {JointType::kPrismatic, JointType::kRevolute}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      JointEstimate x;
+      x.joint = type == JointType::kPrismatic
+                    ? Joint::prismatic(artseg::test::random_unit(rng))
+                    : Joint::revolute(artseg::test::random_unit(rng), artseg::test::random_vec(rng, 2.0));
+      const int frames = 6;
+      x.frame_count = frames;
+      for (int f = 1; f < frames; ++f) {
+        x.states_m_or_rad[static_cast<size_t>(f)] =
+            f == 2 ? x.states_m_or_rad[1] : artseg::test::random_uniform(rng, -0.8, 0.8);
+      }
+      // Groups longer than the pass's batch (64) as well as short ones, near
+      // pairs (residuals about the loss scale) and far ones.
+      std::vector<Correspondence> pairs;
+      for (int a = 0; a < frames; ++a) {
+        for (int b = 0; b < frames; ++b) {
+          if (a == b) continue;
+          const int count = 1 + static_cast<int>(rng() % 150);
+          for (int k = 0; k < count; ++k) {
+            Correspondence c;
+            c.p_a_m = (Vec3(0.0, 0.0, 2.0) + artseg::test::random_vec(rng, 1.0)).cast<float>();
+            const double spread = rng() % 2 == 0 ? 0.05 : 1.0;
+            c.q_b_m = (c.p_a_m.cast<double>() + artseg::test::random_vec(rng, spread)).cast<float>();
+            c.frame_a = static_cast<uint8_t>(a);
+            c.frame_b = static_cast<uint8_t>(b);
+            c.weight = static_cast<float>(artseg::test::random_uniform(rng, 0.1, 3.0));
+            c.loss_group = static_cast<uint8_t>(k < count / 2 ? 0 : 1);
+            if (rng() % 2 == 0) c.normal_b = artseg::test::random_unit(rng).cast<float>();
+            pairs.push_back(c);
+          }
+        }
+      }
+      const artseg::solve::RobustLoss cauchy_huber[2] = {artseg::solve::RobustLoss::cauchy(0.03),
+                                                         artseg::solve::RobustLoss::huber(0.1)};
+      const artseg::solve::RobustLoss cauchy_cauchy[2] = {artseg::solve::RobustLoss::cauchy(0.03),
+                                                          artseg::solve::RobustLoss::cauchy(0.01)};
+      const artseg::solve::RobustLoss trivial[2] = {artseg::solve::RobustLoss::trivial(),
+                                                    artseg::solve::RobustLoss::trivial()};
+      const Span<const Correspondence> span(pairs.data(), pairs.size());
+      for (const auto* losses : {&cauchy_huber, &cauchy_cauchy, &trivial}) {
+        const AlignmentProblem problem(span, *losses, frames, type);
+        artseg::solve::Linearization got(problem.dim(), false);
+        problem.evaluate(x, got);
+        int expected_count = 0;
+        const double expected = per_pair_cost(span, *losses, x, problem.dim(), expected_count);
+        CHECK(got.residual_count() == expected_count);
+        CHECK(got.cost() == expected);  // exact: the same operations in the same order
+      }
+    }
+  }
+}
