@@ -180,6 +180,50 @@ void accumulate_pairs(const GroupTerms& group, Span<const Correspondence> pairs,
 
 }  // namespace
 
+AlignmentProblem::AlignmentProblem(Span<const Correspondence> pairs, const solve::RobustLoss (&losses)[2],
+                                   int frame_count, geometry::JointType type)
+    : pairs_(pairs), losses_{losses[0], losses[1]}, frame_count_(frame_count), type_(type) {
+  if (pairs_.size() > UINT32_MAX) return;
+  size_t begin = 0;
+  while (begin < pairs_.size()) {
+    if (group_count_ == kMaxGroups) {
+      group_count_ = 0;  // too many: found per evaluation
+      return;
+    }
+    const size_t end = group_end(begin);
+    group_ends_[group_count_++] = static_cast<uint32_t>(end);
+    begin = end;
+  }
+}
+
+size_t AlignmentProblem::group_end(size_t begin) const {
+  const Correspondence& first = pairs_[begin];
+  size_t end = begin + 1;
+  while (end < pairs_.size() && pairs_[end].frame_a == first.frame_a && pairs_[end].frame_b == first.frame_b &&
+         pairs_[end].loss_group == first.loss_group) {
+    ++end;
+  }
+  return end;
+}
+
+template <typename Visit>
+void AlignmentProblem::for_each_group(Visit&& visit) const {
+  size_t begin = 0;
+  if (group_count_ > 0) {
+    for (size_t g = 0; g < group_count_; ++g) {
+      const size_t end = group_ends_[g];
+      visit(begin, end);
+      begin = end;
+    }
+    return;
+  }
+  while (begin < pairs_.size()) {
+    const size_t end = group_end(begin);
+    visit(begin, end);
+    begin = end;
+  }
+}
+
 void AlignmentProblem::evaluate(const Params& params, solve::Linearization& lin) const {
   if (!lin.with_jacobian()) {
     evaluate_cost(params, lin);
@@ -187,16 +231,7 @@ void AlignmentProblem::evaluate(const Params& params, solve::Linearization& lin)
   }
   // The pairs come grouped by frame pair: a group shares its state
   // difference, its parameter columns and its loss.
-  size_t begin = 0;
-  while (begin < pairs_.size()) {
-    size_t end = begin + 1;
-    while (end < pairs_.size() && pairs_[end].frame_a == pairs_[begin].frame_a &&
-           pairs_[end].frame_b == pairs_[begin].frame_b && pairs_[end].loss_group == pairs_[begin].loss_group) {
-      ++end;
-    }
-    add_group(params, begin, end, lin);
-    begin = end;
-  }
+  for_each_group([&](size_t begin, size_t end) { add_group(params, begin, end, lin); });
 }
 
 void AlignmentProblem::evaluate_cost(const Params& params, solve::Linearization& lin) const {
@@ -207,14 +242,8 @@ void AlignmentProblem::evaluate_cost(const Params& params, solve::Linearization&
   constexpr size_t kBatch = 64;
   double squared[kBatch];
   double weights[kBatch];
-  size_t begin = 0;
-  while (begin < pairs_.size()) {
+  for_each_group([&](size_t begin, size_t end) {
     const Correspondence& first = pairs_[begin];
-    size_t end = begin + 1;
-    while (end < pairs_.size() && pairs_[end].frame_a == first.frame_a && pairs_[end].frame_b == first.frame_b &&
-           pairs_[end].loss_group == first.loss_group) {
-      ++end;
-    }
     const double delta = params.states_m_or_rad[first.frame_b] - params.states_m_or_rad[first.frame_a];
     const geometry::RigidMotion motion = geometry::joint_motion(params.joint, delta);
     const solve::RobustLoss& loss = losses_[first.loss_group];
@@ -233,8 +262,7 @@ void AlignmentProblem::evaluate_cost(const Params& params, solve::Linearization&
       }
       lin.add_costs(squared, weights, count, loss);
     }
-    begin = end;
-  }
+  });
 }
 
 void AlignmentProblem::add_group(const Params& params, size_t begin, size_t end,

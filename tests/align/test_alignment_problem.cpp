@@ -360,3 +360,43 @@ TEST_CASE("alignment cost-only pass is bit-identical to one add_cost per pair", 
     }
   }
 }
+
+TEST_CASE("alignment problem with more runs of pairs than it stores gives the same bits", "[cost][jacobian]") {
+  // Pairs alternating between frame pairs: one run per pair, 1,200 runs (the
+  // problem keeps the ends of at most 512; beyond, it finds them per evaluation).
+  std::mt19937_64 rng(77);
+  JointEstimate x;
+  x.joint = Joint::revolute(artseg::test::random_unit(rng), artseg::test::random_vec(rng, 2.0));
+  const int frames = 4;
+  x.frame_count = frames;
+  for (int f = 1; f < frames; ++f) x.states_m_or_rad[static_cast<size_t>(f)] = artseg::test::random_uniform(rng, -0.8, 0.8);
+  for (size_t runs : {size_t{40}, size_t{1200}}) {
+    std::vector<Correspondence> pairs;
+    for (size_t k = 0; k < runs; ++k) {
+      Correspondence c;
+      c.p_a_m = (Vec3(0.0, 0.0, 2.0) + artseg::test::random_vec(rng, 1.0)).cast<float>();
+      c.q_b_m = (c.p_a_m.cast<double>() + artseg::test::random_vec(rng, 0.05)).cast<float>();
+      c.frame_a = static_cast<uint8_t>(1 + k % 3);
+      c.frame_b = 0;
+      c.weight = static_cast<float>(artseg::test::random_uniform(rng, 0.1, 3.0));
+      if (k % 2 == 0) c.normal_b = artseg::test::random_unit(rng).cast<float>();
+      pairs.push_back(c);
+    }
+    const artseg::solve::RobustLoss losses[2] = {artseg::solve::RobustLoss::cauchy(0.03),
+                                                 artseg::solve::RobustLoss::cauchy(0.03)};
+    const Span<const Correspondence> span(pairs.data(), pairs.size());
+    const AlignmentProblem problem(span, losses, frames, JointType::kRevolute);
+    artseg::solve::Linearization got(problem.dim(), true);
+    problem.evaluate(x, got);
+    artseg::solve::Linearization expected(problem.dim(), true);
+    general_loop_evaluate(problem, span, losses, x, expected);
+    CHECK(got.cost() == expected.cost());
+    CHECK(got.hessian() == expected.hessian());
+    CHECK(got.gradient() == expected.gradient());
+    artseg::solve::Linearization cost_only(problem.dim(), false);
+    problem.evaluate(x, cost_only);
+    int expected_count = 0;
+    CHECK(cost_only.cost() == per_pair_cost(span, losses, x, problem.dim(), expected_count));
+    CHECK(cost_only.residual_count() == expected_count);
+  }
+}
