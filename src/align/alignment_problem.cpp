@@ -1,8 +1,8 @@
 #include "align/alignment_problem.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
-#include <cstring>
 #include <utility>
 
 #if defined(__SSE2__)
@@ -12,9 +12,6 @@
 namespace artseg::align {
 
 namespace {
-
-// Equal bits: the same motion (0.0 and -0.0 are kept apart).
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 using Mat36 = Eigen::Matrix<double, 3, 6>;
 using Mat66 = Eigen::Matrix<double, 6, 6>;
@@ -183,6 +180,50 @@ void accumulate_pairs(const GroupTerms& group, Span<const Correspondence> pairs,
 
 }  // namespace
 
+AlignmentProblem::AlignmentProblem(Span<const Correspondence> pairs, const solve::RobustLoss (&losses)[2],
+                                   int frame_count, geometry::JointType type)
+    : pairs_(pairs), losses_{losses[0], losses[1]}, frame_count_(frame_count), type_(type) {
+  if (pairs_.size() > UINT32_MAX) return;
+  size_t begin = 0;
+  while (begin < pairs_.size()) {
+    if (group_count_ == kMaxGroups) {
+      group_count_ = 0;  // too many: found per evaluation
+      return;
+    }
+    const size_t end = group_end(begin);
+    group_ends_[group_count_++] = static_cast<uint32_t>(end);
+    begin = end;
+  }
+}
+
+size_t AlignmentProblem::group_end(size_t begin) const {
+  const Correspondence& first = pairs_[begin];
+  size_t end = begin + 1;
+  while (end < pairs_.size() && pairs_[end].frame_a == first.frame_a && pairs_[end].frame_b == first.frame_b &&
+         pairs_[end].loss_group == first.loss_group) {
+    ++end;
+  }
+  return end;
+}
+
+template <typename Visit>
+void AlignmentProblem::for_each_group(Visit&& visit) const {
+  size_t begin = 0;
+  if (group_count_ > 0) {
+    for (size_t g = 0; g < group_count_; ++g) {
+      const size_t end = group_ends_[g];
+      visit(begin, end);
+      begin = end;
+    }
+    return;
+  }
+  while (begin < pairs_.size()) {
+    const size_t end = group_end(begin);
+    visit(begin, end);
+    begin = end;
+  }
+}
+
 void AlignmentProblem::evaluate(const Params& params, solve::Linearization& lin) const {
   if (!lin.with_jacobian()) {
     evaluate_cost(params, lin);
@@ -190,38 +231,38 @@ void AlignmentProblem::evaluate(const Params& params, solve::Linearization& lin)
   }
   // The pairs come grouped by frame pair: a group shares its state
   // difference, its parameter columns and its loss.
-  size_t begin = 0;
-  while (begin < pairs_.size()) {
-    size_t end = begin + 1;
-    while (end < pairs_.size() && pairs_[end].frame_a == pairs_[begin].frame_a &&
-           pairs_[end].frame_b == pairs_[begin].frame_b && pairs_[end].loss_group == pairs_[begin].loss_group) {
-      ++end;
-    }
-    add_group(params, begin, end, lin);
-    begin = end;
-  }
+  for_each_group([&](size_t begin, size_t end) { add_group(params, begin, end, lin); });
 }
 
 void AlignmentProblem::evaluate_cost(const Params& params, solve::Linearization& lin) const {
-  bool have_motion = false;
-  double motion_delta = 0.0;
-  geometry::RigidMotion motion;
-  for (const Correspondence& c : pairs_) {
-    const double delta = params.states_m_or_rad[c.frame_b] - params.states_m_or_rad[c.frame_a];
-    if (!have_motion || !same_bits(delta, motion_delta)) {
-      motion = geometry::joint_motion(params.joint, delta);
-      motion_delta = delta;
-      have_motion = true;
+  // Per group of pairs sharing a frame pair and a loss: one motion, then the
+  // squared norms of up to kBatch pairs, then their costs in one run
+  // (Linearization::add_costs). The same expressions, and the costs summed
+  // in pair order: the bits of one add_cost per pair (test_alignment_problem).
+  constexpr size_t kBatch = 64;
+  double squared[kBatch];
+  double weights[kBatch];
+  for_each_group([&](size_t begin, size_t end) {
+    const Correspondence& first = pairs_[begin];
+    const double delta = params.states_m_or_rad[first.frame_b] - params.states_m_or_rad[first.frame_a];
+    const geometry::RigidMotion motion = geometry::joint_motion(params.joint, delta);
+    const solve::RobustLoss& loss = losses_[first.loss_group];
+    for (size_t chunk = begin; chunk < end; chunk += kBatch) {
+      const size_t count = std::min(kBatch, end - chunk);
+      for (size_t i = 0; i < count; ++i) {
+        const Correspondence& c = pairs_[chunk + i];
+        const Vec3 r = motion.apply(c.p_a_m.cast<double>()) - c.q_b_m.cast<double>();
+        if (c.normal_b.squaredNorm() > 0.5f) {
+          const double s = c.normal_b.cast<double>().dot(r);
+          squared[i] = s * s;
+        } else {
+          squared[i] = r.squaredNorm();
+        }
+        weights[i] = static_cast<double>(c.weight);
+      }
+      lin.add_costs(squared, weights, count, loss);
     }
-    const Vec3 r = motion.apply(c.p_a_m.cast<double>()) - c.q_b_m.cast<double>();
-    const solve::RobustLoss& loss = losses_[c.loss_group];
-    const double weight = static_cast<double>(c.weight);
-    if (c.normal_b.squaredNorm() > 0.5f) {
-      lin.add_cost(Eigen::Matrix<double, 1, 1>(c.normal_b.cast<double>().dot(r)), loss, weight);
-    } else {
-      lin.add_cost(Eigen::Matrix<double, 3, 1>(r), loss, weight);
-    }
-  }
+  });
 }
 
 void AlignmentProblem::add_group(const Params& params, size_t begin, size_t end,
