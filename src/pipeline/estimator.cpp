@@ -612,7 +612,9 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   solution_.part_box = segment::part_bounds(background_cloud_, part_flags_.first(background_cloud_.count),
                                             static_cast<float>(settings_.candidates.tau_m));
   {
-    // The part at the background's own pixels, on the used frames' evidence.
+    // The part at the background's own pixels, on the used frames' evidence
+    // (the segmentation's last step: its time is the segmentation's).
+    stage_start = clock_.now();
     std::array<segment::FrameImage, align::kMaxAlignFrames> images{};
     frame_images(joint, Span<segment::FrameImage>(images.data(), images.size()));
     const segment::Visibility visibility{&camera_, Span<const segment::FrameImage>(
@@ -622,6 +624,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
                                    part_flags_.first(background_cloud_.count), solution_.part_box,
                                    static_cast<float>(settings_.candidates.tau_m), settings_.part_mask, joint,
                                    visibility, segment_min_state(joint), reference_part_);
+    result.timing.segmentation_ms += elapsed_ms(clock_, stage_start);
   }
   fill_states(joint);
   // The range of the states of the pushed frames (fill_states gave each one).

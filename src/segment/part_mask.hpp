@@ -42,6 +42,12 @@ struct PartMaskSettings {
   // reference, a reference pixel judged off says the static scene explains
   // it. false: the voxels alone.
   bool reference_pixels = true;
+  // A frame judges a reference pixel only where it moves the pixel's point by
+  // more than this many depth agreements (the static threshold at the point's
+  // depth): a point moved less stays within what the frame measured both
+  // where it was and where it went, and the frame cannot tell (a lid's points
+  // near its hinge).
+  double min_move_agreements = 2.0;
 };
 
 struct ReferencePixels;

@@ -29,15 +29,15 @@ bool measured_at(const geometry::PinholeCamera& camera, const FrameImage& image,
 // point (a floor under a door's swing maps into itself).
 int motion_evidence(const Eigen::Vector3f& x, const FrameImage& reference_image, const align::JointEstimate& joint,
                     const FrameMotions& motions, const Visibility& visibility, const cloud::LabelSettings& range,
-                    double min_state) {
+                    double min_state, double min_move_agreements) {
   int evidence = 0;
   const auto frames = std::min(static_cast<size_t>(joint.frame_count), visibility.images.size());
   for (size_t f = 1; f < frames; ++f) {
     if (std::abs(joint.states_m_or_rad[f]) < min_state) continue;
-    // A point moved by less than the depth agreement stays where it was: the
-    // frame cannot tell (a lid's points near its hinge).
+    // A point moved by too little stays where it was: the frame cannot tell
+    // (PartMaskSettings::min_move_agreements).
     const Eigen::Vector3f x_f = motions.moved(f, x);
-    if ((x_f - x).norm() <= 2.0 * agreement_m(range, static_cast<double>(x.z()))) continue;
+    if ((x_f - x).norm() <= min_move_agreements * agreement_m(range, static_cast<double>(x.z()))) continue;
     const FrameImage& image = visibility.images[f];
     const bool stayed = measured_at(*visibility.camera, image, range, x);
     const bool landed = measured_at(*visibility.camera, image, range, x_f);
@@ -63,6 +63,9 @@ size_t reference_part_pixels(const cloud::DepthView& depth, const cloud::RayTabl
   const FrameImage reference_image{depth, {}};
   size_t count = 0;
   std::fill(part_out.begin(), part_out.end(), uint8_t{0});
+  // Off: part_mask does not read them (the voxels alone).
+  if (!settings.reference_pixels) return 0;
+  if (part_out.size() < part_bit_bytes(static_cast<size_t>(depth.width) * static_cast<size_t>(depth.height))) return 0;
   for (int v = 0; v < depth.height; ++v) {
     for (int u = 0; u < depth.width; ++u) {
       const size_t pixel = static_cast<size_t>(v) * static_cast<size_t>(depth.width) + static_cast<size_t>(u);
@@ -73,7 +76,8 @@ size_t reference_part_pixels(const cloud::DepthView& depth, const cloud::RayTabl
       const cloud::Neighbor nearest = reference.tree.nearest(x, tau_m);
       if (!nearest.found()) continue;
       const int evidence = visibility.camera != nullptr
-                               ? motion_evidence(x, reference_image, joint, motions, visibility, range, min_state)
+                               ? motion_evidence(x, reference_image, joint, motions, visibility, range, min_state,
+                                                 settings.min_move_agreements)
                                : 0;
       const bool part = evidence != 0 ? evidence > 0 : on_part(reference, part_flags, x, nearest, vote_radius_m);
       if (!part) continue;

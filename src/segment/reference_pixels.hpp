@@ -42,7 +42,9 @@ struct ReferencePixels {
 
 // The bytes of a per-pixel bit mask of `pixels` pixels, and its bits (v * width + u).
 inline size_t part_bit_bytes(size_t pixels) { return (pixels + 7) / 8; }
+// A pixel beyond the mask's bits reads as not set.
 inline bool part_bit(Span<const uint8_t> bits, size_t pixel) {
+  if (pixel / 8 >= bits.size()) return false;
   return ((static_cast<unsigned>(bits[pixel / 8]) >> (pixel % 8)) & 1u) != 0;
 }
 
@@ -53,6 +55,8 @@ inline bool part_bit(Span<const uint8_t> bits, size_t pixel) {
 // pixels whose point lies in part_box and has a reference point within tau_m
 // can be part. visibility holds the used frames (images[0], the reference,
 // unused), joint their states; without a camera the voxels decide alone.
+// With settings.reference_pixels false, or a part_out too small for the
+// image, no pixel is set (and 0 returned).
 size_t reference_part_pixels(const cloud::DepthView& depth, const cloud::RayTable& rays,
                              const cloud::LabelSettings& range, const cloud::FrameCloud& reference,
                              Span<const uint8_t> part_flags, const Box3f& part_box, float tau_m,

@@ -76,14 +76,16 @@ struct FlushDrawer {
     return artseg::cloud::DepthView{mm.data(), camera.width, camera.height, static_cast<size_t>(camera.width), 0.001};
   }
   // The reference's pixel mask (a bit a pixel); with_frames false: no evidence, the voxels alone.
-  std::vector<uint8_t> pixel_mask(bool with_frames) const {
+  std::vector<uint8_t> pixel_mask(bool with_frames, const PartMaskSettings& settings = PartMaskSettings{},
+                                  size_t* count = nullptr) const {
     std::vector<uint8_t> out(part_bit_bytes(background_mm.size()));
     const std::array<FrameImage, 2> images{FrameImage{view(background_mm), {}}, FrameImage{view(frame_mm), {}}};
     const Visibility visibility{with_frames ? &camera : nullptr, Span<const FrameImage>(images.data(), 2)};
     const Span<const uint8_t> part(flags.data(), flags.size());
-    reference_part_pixels(view(background_mm), rays, artseg::cloud::LabelSettings{}, reference.cloud, part,
-                          part_bounds(reference.cloud, part, 0.03f), 0.03f, PartMaskSettings{}, joint, visibility,
-                          0.01, Span<uint8_t>(out.data(), out.size()));
+    const size_t n = reference_part_pixels(view(background_mm), rays, artseg::cloud::LabelSettings{},
+                                           reference.cloud, part, part_bounds(reference.cloud, part, 0.03f), 0.03f,
+                                           settings, joint, visibility, 0.01, Span<uint8_t>(out.data(), out.size()));
+    if (count != nullptr) *count = n;
     return out;
   }
   // Pixels whose mask disagrees with the drawer's true outline.
@@ -124,4 +126,32 @@ TEST_CASE("reference pixels: a point is judged by the reference pixel that saw i
   CHECK(reference_verdict(seen, range, Vec3f(0.0f, 0.0f, 1.9f)) == PixelVerdict::kUnknown);
   // Without the reference's pixels nothing is known.
   CHECK(reference_verdict(ReferencePixels{}, range, Vec3f(0.0f, 0.0f, 2.0f)) == PixelVerdict::kUnknown);
+}
+
+TEST_CASE("reference pixels: off, none are judged; a frame that moves a point too little says nothing") {
+  const FlushDrawer scene;
+  PartMaskSettings off;
+  off.reference_pixels = false;
+  size_t count = 1;
+  const std::vector<uint8_t> none = scene.pixel_mask(true, off, &count);
+  CHECK(count == 0);
+  for (uint8_t byte : none) CHECK(byte == 0);
+  // The drawer moves 10 cm; the agreement at 2 m is about a centimetre: with
+  // the move required to exceed 100 agreements the frame is no evidence, and
+  // the voxels decide alone.
+  PartMaskSettings far;
+  far.min_move_agreements = 100.0;
+  CHECK(scene.pixel_mask(true, far) == scene.pixel_mask(false));
+  CHECK(scene.pixel_mask(true) != scene.pixel_mask(false));
+}
+
+TEST_CASE("part_bit: a pixel beyond the mask's bits is not set") {
+  const std::vector<uint8_t> bits{0xff, 0x01};
+  const Span<const uint8_t> mask(bits.data(), bits.size());
+  CHECK(part_bit(mask, 7));
+  CHECK(part_bit(mask, 8));
+  CHECK_FALSE(part_bit(mask, 9));
+  CHECK_FALSE(part_bit(mask, 16));
+  CHECK_FALSE(part_bit(mask, 1000));
+  CHECK_FALSE(part_bit(Span<const uint8_t>{}, 0));
 }
