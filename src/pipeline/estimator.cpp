@@ -135,6 +135,7 @@ void Estimator::layout(Arena& arena) {
   pixel_scratch_ = arena.allocate<uint8_t>(pixels);
   person_scratch_ = arena.allocate<uint8_t>(pixels);
   reference_part_ = arena.allocate<uint8_t>(segment::part_bit_bytes(pixels));
+  reference_judged_ = arena.allocate<uint8_t>(segment::part_bit_bytes(pixels));
   voxels_.reserve(arena, background_capacity, pixels);
   fit_scratch_ = arena.allocate<unsigned char>(fit::track_fit_scratch_bytes(settings_.max_frame_records));
   fit_points_ = arena.allocate<Vec3>(settings_.max_frame_records);
@@ -623,7 +624,8 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
                                    settings_.cloud.labels, background_cloud_,
                                    part_flags_.first(background_cloud_.count), solution_.part_box,
                                    static_cast<float>(settings_.candidates.tau_m), settings_.part_mask, joint,
-                                   visibility, segment_min_state(joint), reference_part_);
+                                   visibility, segment_min_state(joint), reference_part_,
+                                   reference_judged_);
     result.timing.segmentation_ms += elapsed_ms(clock_, stage_start);
   }
   fill_states(joint);
@@ -739,7 +741,7 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
                                              part_flags, solution_.joint.joint, state, settings_.mask_state);
   const geometry::RigidMotion T_ref_frame = geometry::joint_motion(solution_.joint.joint, -mask_at);
   // The mask is computed densely into pixel_scratch_, then copied with the caller's stride.
-  const segment::ReferencePixels reference_pixels{&camera_, background, reference_part_};
+  const segment::ReferencePixels reference_pixels{&camera_, background, reference_part_, reference_judged_};
   segment::part_mask(view, depth_table_, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
                      settings_.cloud.labels, background_cloud_, part_flags_.first(background_cloud_.count),
                      solution_.part_box, T_ref_frame, static_cast<float>(settings_.candidates.tau_m),

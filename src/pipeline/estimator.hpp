@@ -134,6 +134,7 @@ class Estimator {
   Span<uint8_t> pixel_scratch_;
   Span<uint8_t> person_scratch_;
   Span<uint8_t> reference_part_;  // the background's pixels on the part, a bit each (reference_pixels.hpp), per estimate
+  Span<uint8_t> reference_judged_;  // ... and those judged at all (part or off), a bit each
   cloud::VoxelScratch voxels_;
   Span<unsigned char> fit_scratch_;
   Span<Vec3> fit_points_;

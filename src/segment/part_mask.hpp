@@ -40,7 +40,8 @@ struct PartMaskSettings {
   // taken; one on a pixel judged off (or never judged) is left to the voxels,
   // except that for a static-labelled pixel whose own point is nearer the
   // reference, a reference pixel judged off says the static scene explains
-  // it. false: the voxels alone.
+  // it (one never judged leaves that to the voxels too). false: the voxels
+  // alone.
   bool reference_pixels = true;
   // A frame judges a reference pixel only where it moves the pixel's point by
   // more than this many depth agreements (the static threshold at the point's

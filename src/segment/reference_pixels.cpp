@@ -57,15 +57,18 @@ size_t reference_part_pixels(const cloud::DepthView& depth, const cloud::RayTabl
                              const cloud::LabelSettings& range, const cloud::FrameCloud& reference,
                              Span<const uint8_t> part_flags, const Box3f& part_box, float tau_m,
                              const PartMaskSettings& settings, const align::JointEstimate& joint,
-                             const Visibility& visibility, double min_state, Span<uint8_t> part_out) {
+                             const Visibility& visibility, double min_state, Span<uint8_t> part_out,
+                             Span<uint8_t> judged_out) {
   const auto vote_radius_m = static_cast<float>(settings.vote_radius_factor * static_cast<double>(reference.voxel_m));
   const FrameMotions motions(joint, std::min(joint.frame_count, align::kMaxAlignFrames));
   const FrameImage reference_image{depth, {}};
   size_t count = 0;
   std::fill(part_out.begin(), part_out.end(), uint8_t{0});
+  std::fill(judged_out.begin(), judged_out.end(), uint8_t{0});
   // Off: part_mask does not read them (the voxels alone).
   if (!settings.reference_pixels) return 0;
-  if (part_out.size() < part_bit_bytes(static_cast<size_t>(depth.width) * static_cast<size_t>(depth.height))) return 0;
+  const size_t bytes = part_bit_bytes(static_cast<size_t>(depth.width) * static_cast<size_t>(depth.height));
+  if (part_out.size() < bytes || judged_out.size() < bytes) return 0;
   for (int v = 0; v < depth.height; ++v) {
     for (int u = 0; u < depth.width; ++u) {
       const size_t pixel = static_cast<size_t>(v) * static_cast<size_t>(depth.width) + static_cast<size_t>(u);
@@ -75,6 +78,7 @@ size_t reference_part_pixels(const cloud::DepthView& depth, const cloud::RayTabl
       if (!part_box.contains(x)) continue;
       const cloud::Neighbor nearest = reference.tree.nearest(x, tau_m);
       if (!nearest.found()) continue;
+      judged_out[pixel / 8] = static_cast<uint8_t>(judged_out[pixel / 8] | (1u << (pixel % 8)));
       const int evidence = visibility.camera != nullptr
                                ? motion_evidence(x, reference_image, joint, motions, visibility, range, min_state,
                                                  settings.min_move_agreements)
@@ -98,7 +102,8 @@ PixelVerdict reference_verdict(const ReferencePixels& pixels, const cloud::Label
   if (std::abs(static_cast<double>(z - x_ref.z())) > agreement_m(range, static_cast<double>(z))) {
     return PixelVerdict::kUnknown;
   }
-  return part_bit(pixels.part, pixel.index) ? PixelVerdict::kPart : PixelVerdict::kOther;
+  if (part_bit(pixels.part, pixel.index)) return PixelVerdict::kPart;
+  return part_bit(pixels.judged, pixel.index) ? PixelVerdict::kOther : PixelVerdict::kUnknown;
 }
 
 }  // namespace artseg::segment

@@ -17,7 +17,8 @@
 // does not remove what the voxels take: measured, that cost the sliding door
 // and swivel_chair_kinect; see PartMaskSettings::reference_pixels for the one
 // place where it does). Pixels never judged (outside the part's box, or with
-// no reference point within tau) read as off.
+// no reference point within tau) read as unknown, not off: a judged bit a
+// pixel says which were judged.
 #pragma once
 
 #include <cstdint>
@@ -38,6 +39,7 @@ struct ReferencePixels {
   const geometry::PinholeCamera* camera = nullptr;  // null: none kept
   cloud::DepthView depth;                           // the reference's depth image
   Span<const uint8_t> part;                         // one bit a pixel (part_bit)
+  Span<const uint8_t> judged;                       // ... the pixels judged (part or off)
 };
 
 // The bytes of a per-pixel bit mask of `pixels` pixels, and its bits (v * width + u).
@@ -49,26 +51,28 @@ inline bool part_bit(Span<const uint8_t> bits, size_t pixel) {
 }
 
 // Sets the bit of every pixel of the reference's depth image on the part in
-// part_out (part_bit_bytes(width * height) bytes, one bit a pixel, the
-// estimator's arena holds it for all the frames' masks) and returns the part's
-// pixel count. Only
-// pixels whose point lies in part_box and has a reference point within tau_m
-// can be part. visibility holds the used frames (images[0], the reference,
+// part_out, and of every pixel judged (part or off) in judged_out (each
+// part_bit_bytes(width * height) bytes, one bit a pixel, the estimator's arena
+// holds them for all the frames' masks) and returns the part's pixel count.
+// Only pixels whose point lies in part_box and has a reference point within
+// tau_m are judged. visibility holds the used frames (images[0], the reference,
 // unused), joint their states; without a camera the voxels decide alone.
-// With settings.reference_pixels false, or a part_out too small for the
-// image, no pixel is set (and 0 returned).
+// With settings.reference_pixels false, or a part_out or judged_out too small
+// for the image, no pixel is set (and 0 returned).
 size_t reference_part_pixels(const cloud::DepthView& depth, const cloud::RayTable& rays,
                              const cloud::LabelSettings& range, const cloud::FrameCloud& reference,
                              Span<const uint8_t> part_flags, const Box3f& part_box, float tau_m,
                              const PartMaskSettings& settings, const align::JointEstimate& joint,
-                             const Visibility& visibility, double min_state, Span<uint8_t> part_out);
+                             const Visibility& visibility, double min_state, Span<uint8_t> part_out,
+                             Span<uint8_t> judged_out);
 
 enum class PixelVerdict : uint8_t { kUnknown, kPart, kOther };
 
 // The verdict of the reference pixel x_ref (a point in the reference camera's
 // frame) projects to: unknown outside the image, where the reference has no
-// depth, or where its depth differs from x_ref's by more than the static
-// threshold (the reference saw another surface there).
+// depth, where its depth differs from x_ref's by more than the static
+// threshold (the reference saw another surface there), or where the pixel
+// was not judged (ReferencePixels::judged).
 PixelVerdict reference_verdict(const ReferencePixels& pixels, const cloud::LabelSettings& range,
                                const Eigen::Vector3f& x_ref);
 

@@ -77,15 +77,17 @@ struct FlushDrawer {
   }
   // The reference's pixel mask (a bit a pixel); with_frames false: no evidence, the voxels alone.
   std::vector<uint8_t> pixel_mask(bool with_frames, const PartMaskSettings& settings = PartMaskSettings{},
-                                  size_t* count = nullptr) const {
-    std::vector<uint8_t> out(part_bit_bytes(background_mm.size()));
+                                  size_t* count = nullptr, std::vector<uint8_t>* judged = nullptr) const {
+    std::vector<uint8_t> out(part_bit_bytes(background_mm.size())), judged_bits(out.size());
     const std::array<FrameImage, 2> images{FrameImage{view(background_mm), {}}, FrameImage{view(frame_mm), {}}};
     const Visibility visibility{with_frames ? &camera : nullptr, Span<const FrameImage>(images.data(), 2)};
     const Span<const uint8_t> part(flags.data(), flags.size());
     const size_t n = reference_part_pixels(view(background_mm), rays, artseg::cloud::LabelSettings{},
                                            reference.cloud, part, part_bounds(reference.cloud, part, 0.03f), 0.03f,
-                                           settings, joint, visibility, 0.01, Span<uint8_t>(out.data(), out.size()));
+                                           settings, joint, visibility, 0.01, Span<uint8_t>(out.data(), out.size()),
+                                           Span<uint8_t>(judged_bits.data(), judged_bits.size()));
     if (count != nullptr) *count = n;
+    if (judged != nullptr) *judged = judged_bits;
     return out;
   }
   // Pixels whose mask disagrees with the drawer's true outline.
@@ -115,13 +117,18 @@ TEST_CASE("reference pixels: the frames' evidence puts the part's outline on the
 
 TEST_CASE("reference pixels: a point is judged by the reference pixel that saw it, where the depths agree") {
   const FlushDrawer scene;
-  const std::vector<uint8_t> mask = scene.pixel_mask(true);
+  std::vector<uint8_t> judged;
+  const std::vector<uint8_t> mask = scene.pixel_mask(true, PartMaskSettings{}, nullptr, &judged);
   const ReferencePixels seen{&scene.camera, scene.view(scene.background_mm),
-                             Span<const uint8_t>(mask.data(), mask.size())};
+                             Span<const uint8_t>(mask.data(), mask.size()),
+                             Span<const uint8_t>(judged.data(), judged.size())};
   const artseg::cloud::LabelSettings range;
   // Just inside and just outside the outline, on the wall.
   CHECK(reference_verdict(seen, range, Vec3f(scene.half_x_m - 0.005f, 0.0f, 2.0f)) == PixelVerdict::kPart);
   CHECK(reference_verdict(seen, range, Vec3f(scene.half_x_m + 0.005f, 0.0f, 2.0f)) == PixelVerdict::kOther);
+  // On the wall 20 cm beside the drawer, outside the part's box: never
+  // judged, so unknown (not off), though the wall's voxels are there.
+  CHECK(reference_verdict(seen, range, Vec3f(scene.half_x_m + 0.2f, 0.0f, 2.0f)) == PixelVerdict::kUnknown);
   // 10 cm in front of the wall: the reference saw another surface there.
   CHECK(reference_verdict(seen, range, Vec3f(0.0f, 0.0f, 1.9f)) == PixelVerdict::kUnknown);
   // Without the reference's pixels nothing is known.
@@ -133,9 +140,11 @@ TEST_CASE("reference pixels: off, none are judged; a frame that moves a point to
   PartMaskSettings off;
   off.reference_pixels = false;
   size_t count = 1;
-  const std::vector<uint8_t> none = scene.pixel_mask(true, off, &count);
+  std::vector<uint8_t> judged;
+  const std::vector<uint8_t> none = scene.pixel_mask(true, off, &count, &judged);
   CHECK(count == 0);
   for (uint8_t byte : none) CHECK(byte == 0);
+  for (uint8_t byte : judged) CHECK(byte == 0);
   // The drawer moves 10 cm; the agreement at 2 m is about a centimetre: with
   // the move required to exceed 100 agreements the frame is no evidence, and
   // the voxels decide alone.
