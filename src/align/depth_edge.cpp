@@ -14,7 +14,10 @@ bool mixed_depth_pixel(const geometry::PinholeCamera* camera, const cloud::Depth
   if (!cloud::pixel_of_point(*camera, depth, p, pixel)) return false;
   const uint16_t own = depth.at(pixel.u, pixel.v);
   if (own == 0) return false;
-  const double own_m = static_cast<double>(own) * depth.unit_m;
+  // The depths as every stage reads them (count_metres; reference_verdict's
+  // depth_or_zero_m is the same conversion), without the labels' range gate:
+  // a neighbour beyond the range is still a surface the sensor measured.
+  const double own_m = cloud::count_metres(own, depth.unit_m);
   const int du[4] = {-1, 1, 0, 0};
   const int dv[4] = {0, 0, -1, 1};
   int measured = 0;
@@ -25,7 +28,7 @@ bool mixed_depth_pixel(const geometry::PinholeCamera* camera, const cloud::Depth
     if (other == 0) continue;
     ++measured;
     // A neighbour on the same surface: the pixel is not a mixed one.
-    if (std::abs(static_cast<double>(other) * depth.unit_m - own_m) <= static_cast<double>(jump_m)) return false;
+    if (std::abs(cloud::count_metres(other, depth.unit_m) - own_m) <= static_cast<double>(jump_m)) return false;
   }
   return measured > 0;
 }

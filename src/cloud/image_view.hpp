@@ -7,7 +7,11 @@
 
 namespace artseg::cloud {
 
-// 16-bit depth counts; metres = count * unit_m; 0 = no measurement.
+// A depth count in metres (count * unit_m, in double): the one conversion of
+// every reader, so that the stages judging one pixel read the same depth.
+inline double count_metres(uint16_t count, double unit_m) { return static_cast<double>(count) * unit_m; }
+
+// 16-bit depth counts; metres = count_metres(count, unit_m); 0 = no measurement.
 struct DepthView {
   const uint16_t* counts = nullptr;
   int width = 0;

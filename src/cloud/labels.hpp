@@ -27,7 +27,7 @@ struct LabelSettings {
 
 // The valid depth of a count, or 0 when it is no measurement or out of range.
 inline float depth_or_zero_m(uint16_t count, double unit_m, const LabelSettings& s) {
-  const double z = static_cast<double>(count) * unit_m;
+  const double z = count_metres(count, unit_m);
   return (count != 0 && z >= s.min_depth_m && z <= s.max_depth_m) ? static_cast<float>(z) : 0.0f;
 }
 

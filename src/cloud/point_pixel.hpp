@@ -38,7 +38,7 @@ inline bool pixel_of_point(const geometry::PinholeCamera& camera, const DepthVie
 inline bool measured_depth_at_pixel(const DepthView& depth, const PointPixel& pixel, double& depth_m) {
   const uint16_t counts = depth.at(pixel.u, pixel.v);
   if (counts == 0) return false;
-  depth_m = counts * depth.unit_m;
+  depth_m = count_metres(counts, depth.unit_m);
   return true;
 }
 

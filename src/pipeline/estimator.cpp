@@ -225,6 +225,9 @@ void Estimator::build_cloud(const cloud::DepthView& depth, const cloud::MaskView
 
 cloud::MaskView Estimator::person_proxy_of(const cloud::DepthView& depth, const track::HandObservation& hand) {
   const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
+  // The proxy's labels and its growth are this frame's labelling (build_cloud
+  // then only adds the person's): push_labels_ms counts them.
+  const double start = clock_.now();
   cloud::label_pixels(depth, background, cloud::MaskView{}, depth_table_, settings_.cloud.labels, pixel_scratch_,
                       labels_);
   const track::PersonProxyInput input{depth, background,
@@ -232,6 +235,7 @@ cloud::MaskView Estimator::person_proxy_of(const cloud::DepthView& depth, const 
                                       &depth_table_};
   // The cloud's samples are free until build_cloud: the growth's queue.
   track::person_proxy(input, hand, settings_.person_proxy, voxels_.samples, person_scratch_);
+  push_timing_.push_labels_ms += elapsed_ms(clock_, start);
   return cloud::MaskView{person_scratch_.data(), camera_.width, camera_.height, static_cast<size_t>(camera_.width)};
 }
 

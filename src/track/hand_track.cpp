@@ -82,7 +82,7 @@ HandObservation observe_hand(const cloud::DepthView& depth, const geometry::Pinh
     const uint16_t count = window_median_count(depth, person_mask, static_cast<int>(std::lround(u)),
                                                static_cast<int>(std::lround(v)), radius, valid);
     if (count == 0) continue;
-    depth_m[index] = static_cast<double>(count) * depth.unit_m;
+    depth_m[index] = cloud::count_metres(count, depth.unit_m);
     hand.confidence[index] = confidence;
     hand.valid[index] = true;
     sorted_depths[with_depth++] = depth_m[index];

@@ -1,4 +1,5 @@
-artseg_add_test(test_pipeline test_estimator.cpp test_estimator_api.cpp test_type_check.cpp test_segment_start.cpp)
+artseg_add_test(test_pipeline test_estimator.cpp test_estimator_api.cpp test_type_check.cpp test_segment_start.cpp
+                test_push_timing.cpp)
 artseg_add_test(test_thin_panel_axis test_thin_panel_axis.cpp)
 # Its own executable: it replaces the global operator new to count allocations.
 artseg_add_test(test_memory test_memory.cpp)
