@@ -1,11 +1,14 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <vector>
 
 #include "cloud/labels.hpp"
 #include "cloud/ray_table.hpp"
+#include "cloud/depth_table.hpp"
 #include "segment/part_mask.hpp"
+#include "segment/reference_pixels.hpp"
 #include "support/cloud_builder.hpp"
 #include "support/mini_scene.hpp"
 
@@ -191,5 +194,145 @@ TEST_CASE("part mask: voxel-wide holes in the segmented part are voted over; the
     // The nearest point's flag alone loses the pixels over the holes (about
     // one in 25 of the door's points).
     CHECK(nearest.door_on_mask < voted.door - voted.door / 50);
+  }
+}
+
+namespace {
+
+// HoledDoor's mask in both forms (the depth counts converted directly and by
+// the estimator's table), with the reference's per-pixel mask `pixels`.
+struct BothForms {
+  std::vector<uint8_t> direct, table;
+};
+BothForms both_forms(const HoledDoor& scene, float slide_m, const PartMaskSettings& settings,
+                     const ReferencePixels* pixels, float box_margin_m = 0.03f) {
+  BothForms out;
+  out.direct.assign(scene.labels.size(), 7);
+  out.table.assign(scene.labels.size(), 7);
+  const Span<const uint8_t> part(scene.flags.data(), scene.flags.size());
+  artseg::geometry::RigidMotion T_ref_frame;
+  T_ref_frame.translation = artseg::Vec3(-static_cast<double>(slide_m), 0.0, 0.0);
+  const artseg::cloud::DepthView view{scene.depth_mm.data(), scene.camera.width, scene.camera.height,
+                                      static_cast<size_t>(scene.camera.width), 0.001};
+  const artseg::cloud::LabelSettings range;
+  std::vector<float> storage(artseg::cloud::DepthTable::kEntries);
+  artseg::cloud::DepthTable table;
+  table.build(0.001, range, Span<float>(storage.data(), storage.size()));
+  const Box3f box = part_bounds(scene.reference.cloud, part, box_margin_m);
+  const Span<const PixelLabel> labels(scene.labels.data(), scene.labels.size());
+  const size_t n_direct = part_mask(view, labels, scene.rays, range, scene.reference.cloud, part, box, T_ref_frame,
+                                    0.03f, settings, Span<uint8_t>(out.direct.data(), out.direct.size()), pixels);
+  const size_t n_table = part_mask(view, table, labels, scene.rays, range, scene.reference.cloud, part, box,
+                                   T_ref_frame, 0.03f, settings, Span<uint8_t>(out.table.data(), out.table.size()),
+                                   pixels);
+  CHECK(n_direct == n_table);
+  size_t on = 0;
+  for (uint8_t m : out.direct) on += m == 255 ? 1u : 0u;
+  CHECK(on == n_direct);
+  return out;
+}
+
+// A per-pixel reference mask over HoledDoor's plane: part where part_at(x_m)
+// holds, judged where judged_at(x_m) does (x_m: the pixel's point's x at 2 m).
+template <typename PartAt, typename JudgedAt>
+void reference_bits(const HoledDoor& scene, PartAt part_at, JudgedAt judged_at, std::vector<uint8_t>& part,
+                    std::vector<uint8_t>& judged) {
+  part.assign(part_bit_bytes(scene.depth_mm.size()), 0);
+  judged.assign(part.size(), 0);
+  for (int v = 0; v < scene.camera.height; ++v) {
+    for (int u = 0; u < scene.camera.width; ++u) {
+      const size_t k = static_cast<size_t>(v * scene.camera.width + u);
+      const double x_m = (u - scene.camera.cx) / scene.camera.fx * 2.0;
+      if (part_at(x_m)) part[k / 8] = static_cast<uint8_t>(part[k / 8] | (1u << (k % 8)));
+      if (judged_at(x_m)) judged[k / 8] = static_cast<uint8_t>(judged[k / 8] | (1u << (k % 8)));
+    }
+  }
+}
+
+size_t on_count(const std::vector<uint8_t>& mask) {
+  size_t n = 0;
+  for (uint8_t m : mask) n += m == 255 ? 1u : 0u;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("part mask: the table form is the direct form, bit for bit, with and without reference pixels") {
+  const HoledDoor scene;
+  std::vector<uint8_t> part, judged;
+  reference_bits(
+      scene, [](double x_m) { return x_m < 0.0 || (x_m > 0.05 && x_m < 0.1); },
+      [](double x_m) { return x_m < 0.15; }, part, judged);
+  const artseg::cloud::DepthView reference_view{scene.depth_mm.data(), scene.camera.width, scene.camera.height,
+                                                static_cast<size_t>(scene.camera.width), 0.001};
+  const ReferencePixels pixels{&scene.camera, reference_view, Span<const uint8_t>(part.data(), part.size()),
+                               Span<const uint8_t>(judged.data(), judged.size())};
+  for (const float slide_m : {0.0f, -0.06f, -0.065f}) {
+    INFO("slide " << slide_m << " m");
+    const BothForms none = both_forms(scene, slide_m, PartMaskSettings{}, nullptr);
+    CHECK(none.direct == none.table);
+    const BothForms seen = both_forms(scene, slide_m, PartMaskSettings{}, &pixels);
+    CHECK(seen.direct == seen.table);
+  }
+}
+
+TEST_CASE("part mask: a reference pixel judged part adds; one judged off or not judged leaves it to the voxels") {
+  const HoledDoor scene;
+  const artseg::cloud::DepthView reference_view{scene.depth_mm.data(), scene.camera.width, scene.camera.height,
+                                                static_cast<size_t>(scene.camera.width), 0.001};
+  // The cabinet's strip 5-10 cm right of the door's edge judged part (the
+  // voxels put it off), the rest judged off; the part's box grown to take it in.
+  std::vector<uint8_t> part, judged;
+  reference_bits(
+      scene, [](double x_m) { return x_m > 0.05 && x_m < 0.1; }, [](double) { return true; }, part, judged);
+  const ReferencePixels on_strip{&scene.camera, reference_view, Span<const uint8_t>(part.data(), part.size()),
+                              Span<const uint8_t>(judged.data(), judged.size())};
+  const float box_m = 0.12f;
+  const std::vector<uint8_t> voxels = both_forms(scene, 0.0f, PartMaskSettings{}, nullptr, box_m).direct;
+  const std::vector<uint8_t> with_strip = both_forms(scene, 0.0f, PartMaskSettings{}, &on_strip, box_m).direct;
+  PartMaskSettings off;
+  off.reference_pixels = false;
+  CHECK(both_forms(scene, 0.0f, off, &on_strip, box_m).direct == voxels);  // off: the voxels alone
+  size_t strip = 0, strip_on = 0, strip_on_voxels = 0, elsewhere_differs = 0;
+  for (int v = 0; v < scene.camera.height; ++v) {
+    for (int u = 0; u < scene.camera.width; ++u) {
+      const size_t k = static_cast<size_t>(v * scene.camera.width + u);
+      const double x_m = (u - scene.camera.cx) / scene.camera.fx * 2.0;
+      const double y_m = (v - scene.camera.cy) / scene.camera.fy * 2.0;
+      if (std::abs(y_m) > 0.15) continue;
+      if (x_m > 0.06 && x_m < 0.09) {
+        ++strip;
+        strip_on += with_strip[k] == 255 ? 1u : 0u;
+        strip_on_voxels += voxels[k] == 255 ? 1u : 0u;
+      } else if (!(x_m > 0.04 && x_m < 0.11)) {
+        elsewhere_differs += with_strip[k] != voxels[k] ? 1u : 0u;
+      }
+    }
+  }
+  REQUIRE(strip >= 40);
+  CHECK(strip_on == strip);     // judged part: taken
+  CHECK(strip_on_voxels == 0);  // the voxels: the cabinet
+  CHECK(elsewhere_differs == 0);  // judged off on the door: the voxels still take it
+
+  // Slid 6.5 cm: a static pixel on the door whose own point is nearer the
+  // reference than its moved-back point is dropped where its reference pixel
+  // is judged off, and left to the voxels (the door: kept) where it was
+  // never judged.
+  std::vector<uint8_t> no_part, all_judged, none_judged;
+  reference_bits(
+      scene, [](double) { return false; }, [](double) { return true; }, no_part, all_judged);
+  reference_bits(
+      scene, [](double) { return false; }, [](double) { return false; }, no_part, none_judged);
+  const ReferencePixels judged_off{&scene.camera, reference_view, Span<const uint8_t>(no_part.data(), no_part.size()),
+                                   Span<const uint8_t>(all_judged.data(), all_judged.size())};
+  const ReferencePixels unjudged{&scene.camera, reference_view, Span<const uint8_t>(no_part.data(), no_part.size()),
+                                 Span<const uint8_t>(none_judged.data(), none_judged.size())};
+  const std::vector<uint8_t> slid_voxels = both_forms(scene, -0.065f, PartMaskSettings{}, nullptr).direct;
+  const std::vector<uint8_t> slid_off = both_forms(scene, -0.065f, PartMaskSettings{}, &judged_off).direct;
+  const std::vector<uint8_t> slid_unjudged = both_forms(scene, -0.065f, PartMaskSettings{}, &unjudged).direct;
+  CHECK(slid_unjudged == slid_voxels);
+  CHECK(on_count(slid_off) < on_count(slid_voxels));
+  for (size_t k = 0; k < slid_off.size(); ++k) {
+    if (slid_off[k] == 255) CHECK(slid_voxels[k] == 255);  // judged off only removes
   }
 }
