@@ -136,6 +136,7 @@ void Estimator::layout(Arena& arena) {
   pixel_scratch_ = arena.allocate<uint8_t>(pixels);
   person_scratch_ = arena.allocate<uint8_t>(pixels);
   reference_part_ = arena.allocate<uint8_t>(segment::part_bit_bytes(pixels));
+  reference_judged_ = arena.allocate<uint8_t>(segment::part_bit_bytes(pixels));
   voxels_.reserve(arena, background_capacity, pixels);
   fit_scratch_ = arena.allocate<unsigned char>(fit::track_fit_scratch_bytes(settings_.max_frame_records));
   fit_points_ = arena.allocate<Vec3>(settings_.max_frame_records);
@@ -221,6 +222,9 @@ void Estimator::build_cloud(const cloud::DepthView& depth, const cloud::MaskView
 
 cloud::MaskView Estimator::person_proxy_of(const cloud::DepthView& depth, const track::HandObservation& hand) {
   const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
+  // The proxy's labels and its growth are this frame's labelling (build_cloud
+  // then only adds the person's): push_labels_ms counts them.
+  const double start = clock_.now();
   cloud::label_pixels(depth, background, cloud::MaskView{}, depth_table_, settings_.cloud.labels, pixel_scratch_,
                       labels_);
   const track::PersonProxyInput input{depth, background,
@@ -228,6 +232,7 @@ cloud::MaskView Estimator::person_proxy_of(const cloud::DepthView& depth, const 
                                       &depth_table_};
   // The cloud's samples are free until build_cloud: the growth's queue.
   track::person_proxy(input, hand, settings_.person_proxy, voxels_.samples, person_scratch_);
+  push_timing_.push_labels_ms += elapsed_ms(clock_, start);
   return cloud::MaskView{person_scratch_.data(), camera_.width, camera_.height, static_cast<size_t>(camera_.width)};
 }
 
@@ -609,7 +614,9 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   solution_.part_box = segment::part_bounds(background_cloud_, part_flags_.first(background_cloud_.count),
                                             static_cast<float>(settings_.candidates.tau_m));
   {
-    // The part at the background's own pixels, on the used frames' evidence.
+    // The part at the background's own pixels, on the used frames' evidence
+    // (the segmentation's last step: its time is the segmentation's).
+    stage_start = clock_.now();
     std::array<segment::FrameImage, align::kMaxAlignFrames> images{};
     frame_images(joint, Span<segment::FrameImage>(images.data(), images.size()));
     const segment::Visibility visibility{&camera_, Span<const segment::FrameImage>(
@@ -618,7 +625,9 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
                                    settings_.cloud.labels, background_cloud_,
                                    part_flags_.first(background_cloud_.count), solution_.part_box,
                                    static_cast<float>(settings_.candidates.tau_m), settings_.part_mask, joint,
-                                   visibility, segment_min_state(joint), reference_part_);
+                                   visibility, segment_min_state(joint), reference_part_,
+                                   reference_judged_);
+    result.timing.segmentation_ms += elapsed_ms(clock_, stage_start);
   }
   fill_states(joint);
   // The range of the states of the pushed frames (fill_states gave each one).
@@ -733,7 +742,7 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
                                              part_flags, solution_.joint.joint, state, settings_.mask_state);
   const geometry::RigidMotion T_ref_frame = geometry::joint_motion(solution_.joint.joint, -mask_at);
   // The mask is computed densely into pixel_scratch_, then copied with the caller's stride.
-  const segment::ReferencePixels reference_pixels{&camera_, background, reference_part_};
+  const segment::ReferencePixels reference_pixels{&camera_, background, reference_part_, reference_judged_};
   segment::part_mask(view, depth_table_, Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), rays_,
                      settings_.cloud.labels, background_cloud_, part_flags_.first(background_cloud_.count),
                      solution_.part_box, T_ref_frame, static_cast<float>(settings_.candidates.tau_m),

@@ -40,8 +40,15 @@ struct PartMaskSettings {
   // taken; one on a pixel judged off (or never judged) is left to the voxels,
   // except that for a static-labelled pixel whose own point is nearer the
   // reference, a reference pixel judged off says the static scene explains
-  // it. false: the voxels alone.
+  // it (one never judged leaves that to the voxels too). false: the voxels
+  // alone.
   bool reference_pixels = true;
+  // A frame judges a reference pixel only where it moves the pixel's point by
+  // more than this many depth agreements (the static threshold at the point's
+  // depth): a point moved less stays within what the frame measured both
+  // where it was and where it went, and the frame cannot tell (a lid's points
+  // near its hinge).
+  double min_move_agreements = 2.0;
 };
 
 struct ReferencePixels;
