@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "cloud/point_box.hpp"
+
 namespace artseg::cloud {
 namespace {
 
@@ -36,31 +38,24 @@ void KdTree::build(const Vec3f* positions, size_t count, Span<uint32_t> order, S
 }
 
 // The box of positions_[order_[k]], k in [lo, hi), hi > lo: the first point,
-// then each other one in turn (kept in locals: registers, not a store and a
-// load per point).
+// then each other one in turn (point_box.hpp: in registers, one SSE2 register
+// for the three coordinates where there is one).
 KdTree::Box KdTree::box_of(size_t lo, size_t hi) const {
-  Vec3f low = positions_[order_[lo]];
-  Vec3f high = low;
-  for (size_t k = lo + 1; k < hi; ++k) {
-    low = low.cwiseMin(positions_[order_[k]]);
-    high = high.cwiseMax(positions_[order_[k]]);
-  }
-  return Box{low, high};
+  const uint32_t* order = order_.data() + lo;
+  const PointBox box = point_box(positions_, hi - lo, [order](size_t k) { return order[k]; });
+  return Box{box.low, box.high};
 }
 
 // The same box while keys_[lo, hi) are copied back into order_.
 KdTree::Box KdTree::copy_back_box(size_t lo, size_t hi) {
-  uint32_t index = keys_[lo].index;
-  order_[lo] = index;
-  Vec3f low = positions_[index];
-  Vec3f high = low;
-  for (size_t k = lo + 1; k < hi; ++k) {
-    index = keys_[k].index;
-    order_[k] = index;
-    low = low.cwiseMin(positions_[index]);
-    high = high.cwiseMax(positions_[index]);
-  }
-  return Box{low, high};
+  const KdSortKey* keys = keys_.data() + lo;
+  uint32_t* order = order_.data() + lo;
+  const PointBox box = point_box(positions_, hi - lo, [keys, order](size_t k) {
+    const uint32_t index = keys[k].index;
+    order[k] = index;
+    return index;
+  });
+  return Box{box.low, box.high};
 }
 
 // Node k's box is made by its parent (the root's by build), from its points

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <utility>
 #include <vector>
@@ -10,6 +11,7 @@
 
 #include "cloud/kd_tree.hpp"
 #include "cloud/leaf_distances.hpp"
+#include "cloud/point_box.hpp"
 #include "support/random.hpp"
 
 using artseg::Span;
@@ -347,3 +349,47 @@ TEST_CASE("the leaf's four-lane squared distances have the bits of Eigen's squar
   CHECK(compared == 16 * points.size());
 }
 
+
+// Boxes of runs of points with the awkward values (both zeros, NaNs,
+// infinities, ties) and random ones: the lanes must pick what Eigen's
+// cwiseMin/cwiseMax pick, bit for bit.
+TEST_CASE("the SSE2 point box has the bits of Eigen's cwiseMin/cwiseMax, signed zeros and NaNs included") {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  const float special[] = {0.0f, -0.0f, nan, -nan, inf, -inf, 1.0f, -1.0f, 1e-40f, -1e-40f, 0.5f};
+  std::mt19937_64 rng(91);
+  std::uniform_int_distribution<size_t> pick(0, std::size(special) - 1);
+  std::uniform_int_distribution<int> coin(0, 3);
+  artseg::test::Uniform<float> u(-2.0f, 2.0f);
+  std::vector<Vec3f> points(5000);
+  for (Vec3f& p : points) {
+    for (int a = 0; a < 3; ++a) p[a] = coin(rng) == 0 ? u(rng) : special[pick(rng)];
+  }
+  std::vector<uint32_t> index(points.size());
+  for (size_t k = 0; k < index.size(); ++k) index[k] = static_cast<uint32_t>((k * 7919) % index.size());
+  std::uniform_int_distribution<size_t> length(1, 40);
+  size_t runs = 0;
+  for (size_t lo = 0; lo < index.size();) {
+    const size_t n = std::min(length(rng), index.size() - lo);
+    const uint32_t* order = index.data() + lo;
+    const auto at = [order](size_t k) { return order[k]; };
+    // The oracle: the expression the k-d build used before the lanes.
+    Vec3f low = points[order[0]];
+    Vec3f high = low;
+    for (size_t k = 1; k < n; ++k) {
+      low = low.cwiseMin(points[order[k]]);
+      high = high.cwiseMax(points[order[k]]);
+    }
+    const PointBox scalar = point_box_scalar(points.data(), n, at);
+    const PointBox box = point_box(points.data(), n, at);
+    for (int a = 0; a < 3; ++a) {
+      REQUIRE(std::memcmp(&scalar.low[a], &low[a], sizeof(float)) == 0);
+      REQUIRE(std::memcmp(&scalar.high[a], &high[a], sizeof(float)) == 0);
+      REQUIRE(std::memcmp(&box.low[a], &low[a], sizeof(float)) == 0);
+      REQUIRE(std::memcmp(&box.high[a], &high[a], sizeof(float)) == 0);
+    }
+    lo += n;
+    ++runs;
+  }
+  CHECK(runs > 100);
+}
