@@ -92,7 +92,8 @@ void unfilter_up(uint8_t* row, const uint8_t* prior, size_t n) {
 }
 
 #if defined(__SSE2__)
-// Sub of 8- and 16-bit greyscale rows (bpp 1 or 2, n >= 16): row[i] +=
+// Sub of rows of 1 or 2 bytes per pixel (8- and 16-bit greyscale, 8-bit grey
+// with alpha, palette and sub-byte rows alike; n >= 16): row[i] +=
 // row[i - bpp] is a running sum per byte position modulo bpp, taken 16 bytes
 // at a time: the block's running sums by shifted adds (bpp, 2 bpp, 4 bpp, ...
 // bytes), plus the last pixel of the block before. Byte adds wrap modulo 256,

@@ -2,7 +2,10 @@
 // where SSE2 is there: each lane computes what Eigen computes for one point,
 // (p - q).squaredNorm() on a 3-float vector, dx*dx + (dy*dy + dz*dz) (Eigen
 // 3.4's unrolled reduction adds the last two terms first), with the same IEEE
-// operations (the build has -ffp-contract=off), so the same bits.
+// operations (the build has -ffp-contract=off), so the same bits. This assumes
+// the scalar float arithmetic is itself SSE (x86-64's; a 32-bit x86 build
+// with x87 maths would round its scalar form differently), and so does
+// point_box.hpp.
 // tests/cloud/test_kd_tree.cpp compares the lanes with the expression bit for
 // bit; the k-d tree's answers are then those of its scalar loop.
 #pragma once
