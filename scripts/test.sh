@@ -55,6 +55,9 @@ FUZZ_TARGETS=(fuzz_manifest fuzz_keypoints fuzz_trajectory fuzz_png fuzz_c_api)
 
 declare -A RESULT=() COUNTS=() BUILD_S=() TEST_S=()
 overall=0
+# What failed, repeated after the summary (CI may show only the end of the output).
+FAILURE_NOTES=""
+note_failure() { FAILURE_NOTES+="$*"$'\n'; }
 t_start=$(date +%s)
 
 banner() { printf '\n=== %s ===\n' "$*"; }
@@ -80,6 +83,7 @@ run_tree() {
     BUILD_S[$preset]=$(( $(date +%s) - t0 ))
     RESULT[$preset]="BUILD FAILED"; COUNTS[$preset]="-"; TEST_S[$preset]=0
     overall=1
+    note_failure "$preset build: $(grep -E -m 20 'error|Error' "$log.build")"
     return 0
   fi
   t1=$(date +%s)
@@ -96,7 +100,12 @@ run_tree() {
   t2=$(date +%s)
   TEST_S[$preset]=$((t2 - t1))
   COUNTS[$preset]="$(ctest_counts "$log")"
-  if [[ $rc -eq 0 ]]; then RESULT[$preset]="ok"; else RESULT[$preset]="TESTS FAILED"; overall=1; fi
+  if [[ $rc -eq 0 ]]; then
+    RESULT[$preset]="ok"
+  else
+    RESULT[$preset]="TESTS FAILED"; overall=1
+    note_failure "$preset: $(sed -n '/The following tests FAILED/,$p' "$log" | head -n 20)"
+  fi
 }
 
 # The install step reuses the dev tree (built by the dev step, or built here).
@@ -150,6 +159,8 @@ run_fuzz() {
       failed=$((failed + 1))
       echo "$target: FAILED (log $log):"
       tail -n 40 "$log"
+      # The sanitizer's or libFuzzer's report: its error line, the first frames, the input.
+      note_failure "fuzz $target: $(grep -E -m 60 'ERROR|SUMMARY|runtime error|deadly signal|timeout|out-of-memory|^ +#[0-9]+ 0x|Test unit written|^Base64' "$log")"
     fi
   done
   TEST_S[fuzz]=$(( TEST_S[fuzz] + $(date +%s) - t0 ))
@@ -189,6 +200,10 @@ for step in "${STEPS[@]}"; do
 done
 echo "elapsed: ${total_s} s (logs in build/logs/)"
 echo "total: ${passed_sum} passed, $((total_sum - passed_sum)) failed"
+if [[ -n "$FAILURE_NOTES" ]]; then
+  banner "failures (details above and in build/logs/)"
+  printf '%s' "$FAILURE_NOTES"
+fi
 if [[ $overall -ne 0 ]]; then
   echo "test.sh: FAILED"
 else
