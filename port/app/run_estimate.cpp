@@ -1,6 +1,7 @@
 #include "app/run_estimate.hpp"
 
 #include <memory>
+#include <optional>
 
 #include "app/held_frames.hpp"
 #include "app/posix_clock.hpp"
@@ -143,20 +144,26 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
       mask.height = static_cast<int>(camera.height);
       mask.values.assign(w * camera.height, 0);
       status = artseg_frame_mask(estimator.get(), k, mask.values.data(), w);
-      if (status == ARTSEG_ERR_FRAME_NOT_BUFFERED && held.held(k)) {
-        // Hand the frame in again, as decoded when it was pushed.
-        const bool with_mask = held.has_person_mask(k);
-        if (with_mask) held.person_mask(k, person_values);
-        status = artseg_mask_from_depth(estimator.get(), held.depth(k).counts.data(), w,
-                                        with_mask ? person_values.data() : nullptr, w, r.states[k],
-                                        mask.values.data(), w);
-      } else if (status == ARTSEG_ERR_FRAME_NOT_BUFFERED) {
-        // Not held (beyond the budget): read it again.
-        const io::Frame frame = io::read_frame(dir, manifest, manifest.frame_indices[k], parts);
-        const bool with_mask = options.use_person_masks && frame.person_mask.has_value();
-        status = artseg_mask_from_depth(estimator.get(), frame.depth.counts.data(), w,
-                                        with_mask ? frame.person_mask->values.data() : nullptr, w,
-                                        r.states[k], mask.values.data(), w);
+      if (status == ARTSEG_ERR_FRAME_NOT_BUFFERED) {
+        // Hand the frame in again: as decoded when it was pushed if it is
+        // held, else (beyond the budget) read from its files again.
+        std::optional<io::Frame> read_again;
+        const uint16_t* depth = nullptr;
+        const uint8_t* person = nullptr;
+        if (held.held(k)) {
+          depth = held.depth(k).counts.data();
+          if (held.has_person_mask(k)) {
+            held.person_mask(k, person_values);
+            person = person_values.data();
+          }
+        } else {
+          read_again = io::read_frame(dir, manifest, manifest.frame_indices[k], parts);
+          depth = read_again->depth.counts.data();
+          if (options.use_person_masks && read_again->person_mask.has_value()) {
+            person = read_again->person_mask->values.data();
+          }
+        }
+        status = artseg_mask_from_depth(estimator.get(), depth, w, person, w, r.states[k], mask.values.data(), w);
       }
       held.release(k);
       if (status != ARTSEG_OK) {

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstring>
+#include <memory>
 
 #include "io/byte_load.hpp"
 #include "io/codec_error.hpp"
@@ -335,7 +336,10 @@ class Inflater {
 }  // namespace
 
 InflateResult inflate(const uint8_t* in, size_t in_size, uint8_t* out, size_t out_capacity) {
-  return Inflater(in, in_size, out, out_capacity).run();
+  // On the heap: its three tables are ~80 KB, too much for the stack of a
+  // robot's worker thread (one allocation per stream).
+  const auto inflater = std::make_unique<Inflater>(in, in_size, out, out_capacity);
+  return inflater->run();
 }
 
 }  // namespace artseg::io

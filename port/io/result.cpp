@@ -4,10 +4,7 @@
 #include <filesystem>
 #include <set>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
+#include "cloud/mask_bits.hpp"
 #include "io/atomic_file.hpp"
 #include "io/io_error.hpp"
 #include "io/json_fields.hpp"
@@ -69,19 +66,7 @@ std::vector<int> scan_masks(const std::string& masks_dir) {
 
 MaskImage binarised(const MaskImage& mask) {
   MaskImage out = mask;
-  uint8_t* values = out.values.data();
-  const size_t n = out.values.size();
-  size_t i = 0;
-#if defined(__SSE2__)
-  // 16 at a time: a byte is kMaskOn where it is not zero (the same bytes as the loop below).
-  const __m128i zero = _mm_setzero_si128();
-  const __m128i on = _mm_set1_epi8(static_cast<char>(kMaskOn));
-  for (; i + 16 <= n; i += 16) {
-    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(values + i));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(values + i), _mm_andnot_si128(_mm_cmpeq_epi8(x, zero), on));
-  }
-#endif
-  for (; i < n; ++i) values[i] = values[i] != 0 ? kMaskOn : 0;
+  cloud::set_nonzero_to(out.values.data(), out.values.data(), out.values.size(), kMaskOn);
   return out;
 }
 

@@ -36,7 +36,7 @@ bool mixed_depth_pixel(const geometry::PinholeCamera* camera, const cloud::Depth
 // (mixed_depth_pixel with jump_m) and returns how many are kept. A query's own
 // frame and position do not change during an alignment, so screening them
 // once (the estimator does it when a frame is pushed; AlignFrame::
-// queries_screened) gives the pairs that testing every query in every
+// screened_jump_m) gives the pairs that testing every query in every
 // association gives.
 size_t drop_mixed_depth_queries(const geometry::PinholeCamera* camera, const cloud::DepthView& depth,
                                 const cloud::FrameCloud& cloud, Span<uint32_t> queries, size_t count, float jump_m);

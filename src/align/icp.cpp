@@ -40,7 +40,7 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
   for (int a = 1; a < frame_count; ++a) {
     const AlignFrame& from = frames[static_cast<size_t>(a)];
     if (from.cloud == nullptr) continue;
-    const bool test_mixed = edge_jump > 0.0f && !from.queries_screened;
+    const bool test_mixed = edge_jump > 0.0f && from.screened_jump_m != edge_jump;
     for (int b = 0; b < frame_count; ++b) {
       if (b == a) continue;
       if (!all_pairs && b != 0 && std::abs(b - a) != 1) continue;

@@ -28,10 +28,10 @@ struct AlignFrame {
   // depth.counts == nullptr: neither.
   const geometry::PinholeCamera* camera = nullptr;
   cloud::DepthView depth;
-  // The queries on mixed depth pixels were dropped already, under the
-  // schedule's depth_edge_jump_m (drop_mixed_depth_queries): association does
-  // not test them again.
-  bool queries_screened = false;
+  // The jump (m) under which the queries on mixed depth pixels were dropped
+  // already (drop_mixed_depth_queries), 0 if they were not: association tests
+  // them again only under a different depth_edge_jump_m.
+  float screened_jump_m = 0.0f;
 };
 
 struct IcpSchedule {
@@ -102,7 +102,7 @@ double gate_at(const IcpSchedule& schedule, int iteration);
 // frame's measured surface by more than hidden_margin_m makes no pair there.
 // With depth_edge_jump_m > 0, a query on a mixed depth pixel of its own
 // frame (mixed_depth_pixel) makes no pair (tested here unless the frame's
-// queries_screened says they were screened before).
+// screened_jump_m says they were screened under this jump before).
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
                  double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
                  bool* truncated, const JointEstimate* visibility_estimate = nullptr,

@@ -11,6 +11,7 @@
 
 #include "cloud/depth_noise.hpp"
 #include "cloud/depth_table.hpp"
+#include "cloud/mask_bits.hpp"
 
 namespace artseg::cloud {
 
@@ -69,21 +70,6 @@ void or_into(uint8_t* dst, const uint8_t* src, size_t n) {
   for (; i < n; ++i) dst[i] = static_cast<uint8_t>(dst[i] | src[i]);
 }
 
-// out[i] = (in[i] != 0 ? 1 : 0) for i < n, sixteen bytes at a time (SSE2).
-void set_to_ones(const uint8_t* in, uint8_t* out, size_t n) {
-  size_t i = 0;
-#if defined(__SSE2__)
-  const __m128i zero = _mm_setzero_si128();
-  const __m128i one = _mm_set1_epi8(1);
-  for (; i + 16 <= n; i += 16) {
-    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i));
-    // cmpeq gives 0xff where the byte is 0: andnot keeps 1 where it is not.
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm_andnot_si128(_mm_cmpeq_epi8(x, zero), one));
-  }
-#endif
-  for (; i < n; ++i) out[i] = in[i] != 0 ? 1 : 0;
-}
-
 // The OR form: the mask as 0/1 rows (in out), each row ORed with its shifted
 // copies (into temp), then each output row the OR of the rows around it.
 void dilate_by_or(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<uint8_t> out) {
@@ -93,7 +79,7 @@ void dilate_by_or(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<
   for (int v = 0; v < h; ++v) {
     const uint8_t* in_row = mask.values + static_cast<size_t>(v) * mask.stride;
     uint8_t* row = out.data() + static_cast<size_t>(v) * width;
-    set_to_ones(in_row, row, width);
+    set_nonzero_to(in_row, row, width, 1);
   }
   const auto reach = static_cast<size_t>(std::min(radius_px, w - 1));
   for (int v = 0; v < h; ++v) {

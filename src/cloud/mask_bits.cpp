@@ -1,6 +1,7 @@
 #include "cloud/mask_bits.hpp"
 
 #include <algorithm>
+#include <cstddef>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -19,9 +20,14 @@ uint8_t byte_of(const uint8_t* mask) {
 
 }  // namespace
 
+size_t mask_bit_bytes(int width, int height) {
+  if (width <= 0 || height <= 0) return 0;
+  return (static_cast<size_t>(width) * static_cast<size_t>(height) + 7) / 8;
+}
+
 void pack_mask_bits(const uint8_t* mask, size_t stride, int width, int height, Span<uint8_t> bits) {
   std::fill(bits.begin(), bits.end(), uint8_t{0});
-  if (width <= 0 || height <= 0) return;
+  if (width <= 0 || height <= 0 || bits.size() < mask_bit_bytes(width, height)) return;
   const auto w = static_cast<size_t>(width);
   if (w % 8 == 0) {
     // Each row starts on a byte: eight pixels make one byte.
@@ -51,6 +57,26 @@ void pack_mask_bits(const uint8_t* mask, size_t stride, int width, int height, S
       bits[k / 8] = static_cast<uint8_t>(bits[k / 8] | (1u << (k % 8)));
     }
   }
+}
+
+void unpack_mask_bits(Span<const uint8_t> bits, Span<uint8_t> values) {
+  const size_t covered = std::min(values.size(), bits.size() * 8);
+  for (size_t k = 0; k < covered; ++k) values[k] = static_cast<uint8_t>((static_cast<unsigned>(bits[k / 8]) >> (k % 8)) & 1u);
+  std::fill(values.begin() + covered, values.end(), uint8_t{0});
+}
+
+void set_nonzero_to(const uint8_t* in, uint8_t* out, size_t n, uint8_t on) {
+  size_t i = 0;
+#if defined(__SSE2__)
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i value = _mm_set1_epi8(static_cast<char>(on));
+  for (; i + 16 <= n; i += 16) {
+    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i));
+    // cmpeq gives 0xff where the byte is 0: andnot keeps `on` where it is not.
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm_andnot_si128(_mm_cmpeq_epi8(x, zero), value));
+  }
+#endif
+  for (; i < n; ++i) out[i] = in[i] != 0 ? on : uint8_t{0};
 }
 
 }  // namespace artseg::cloud

@@ -197,9 +197,7 @@ void Estimator::store_frame(Slot& slot, const uint16_t* depth, size_t stride_px,
 }
 
 void Estimator::unpack_person(const Slot& slot, Span<uint8_t> out) const {
-  for (size_t k = 0; k < pixel_count(); ++k) {
-    out[k] = static_cast<uint8_t>((static_cast<unsigned>(slot.person_bits[k / 8]) >> (k % 8)) & 1u);
-  }
+  cloud::unpack_mask_bits(slot.person_bits, out.first(pixel_count()));
 }
 
 void Estimator::build_cloud(const cloud::DepthView& depth, const cloud::MaskView& person,
@@ -308,7 +306,7 @@ artseg_status Estimator::push_frame(const uint16_t* depth, size_t stride_px, con
     build_cloud(view, frame_person, &hand_m, slot.cloud, proxy);
     slot.query_count = cloud::select_queries(slot.cloud, settings_.query_voxel_m, voxels_, slot.queries);
     if (settings_.icp.depth_edge_jump_m > 0.0) {
-      // The alignment's mixed-pixel rule, once per query (AlignFrame::queries_screened).
+      // The alignment's mixed-pixel rule, once per query (AlignFrame::screened_jump_m).
       slot.query_count = align::drop_mixed_depth_queries(
           &camera_, view_of(slot.depth.data(), static_cast<size_t>(camera_.width)), slot.cloud, slot.queries,
           slot.query_count, static_cast<float>(settings_.icp.depth_edge_jump_m));
@@ -426,7 +424,8 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     frame.camera = &camera_;
     frame.depth = view_of(slot.depth.data(), static_cast<size_t>(camera_.width));
     frame.queries = Span<const uint32_t>(slot.queries.data(), slot.query_count);
-    frame.queries_screened = true;  // at push_frame
+    // Screened at push_frame (under the same settings), or the rule is off.
+    frame.screened_jump_m = static_cast<float>(settings_.icp.depth_edge_jump_m);
     frame.hand_detected = slot.hand.detected;
     frame.hand_m = slot.hand.centroid_m.cast<float>();
     clouds[static_cast<size_t>(f)] = &slot.cloud;

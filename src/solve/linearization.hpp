@@ -4,7 +4,6 @@
 #pragma once
 
 #include <array>
-#include <cmath>
 #include <cstddef>
 
 #include <Eigen/Core>
@@ -129,7 +128,7 @@ class Linearization {
     double cost = cost_;
     if (loss.kind == LossKind::kCauchy) {
       const double c2 = loss.scale * loss.scale;
-      for (size_t k = 0; k < count; ++k) cost += 0.5 * weights[k] * (c2 * std::log1p(squared_norms[k] / c2));
+      for (size_t k = 0; k < count; ++k) cost += 0.5 * weights[k] * RobustLoss::cauchy_rho(squared_norms[k], c2);
     } else {
       for (size_t k = 0; k < count; ++k) cost += 0.5 * weights[k] * loss.evaluate(squared_norms[k]).rho;
     }

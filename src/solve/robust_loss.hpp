@@ -22,6 +22,10 @@ struct RobustLoss {
   static RobustLoss huber(double scale) { return {LossKind::kHuber, scale}; }
   static RobustLoss cauchy(double scale) { return {LossKind::kCauchy, scale}; }
 
+  // The Cauchy loss's rho(s) = c^2 log(1 + s / c^2), given c2 = c^2 (evaluate's
+  // expression; Linearization::add_costs calls it with c2 computed once).
+  static double cauchy_rho(double squared_norm, double c2) { return c2 * std::log1p(squared_norm / c2); }
+
   // rho'(s) alone (the IRLS weight of evaluate(), without the logarithm).
   double weight(double squared_norm) const {
     const double s = squared_norm;
@@ -50,7 +54,7 @@ struct RobustLoss {
         }
       case LossKind::kCauchy:
         // rho = c^2 log(1 + s / c^2), rho' = 1 / (1 + s / c^2).
-        return {c2 * std::log1p(s / c2), 1.0 / (1.0 + s / c2)};
+        return {cauchy_rho(s, c2), 1.0 / (1.0 + s / c2)};
       case LossKind::kTrivial:
       default:
         return {s, 1.0};

@@ -363,14 +363,15 @@ TEST_CASE("alignment cost-only pass is bit-identical to one add_cost per pair", 
 
 TEST_CASE("alignment problem with more runs of pairs than it stores gives the same bits", "[cost][jacobian]") {
   // Pairs alternating between frame pairs: one run per pair, 1,200 runs (the
-  // problem keeps the ends of at most 512; beyond, it finds them per evaluation).
+  // problem keeps the ends of at most 512; beyond, it finds them per evaluation),
+  // and the counts either side of that limit.
   std::mt19937_64 rng(77);
   JointEstimate x;
   x.joint = Joint::revolute(artseg::test::random_unit(rng), artseg::test::random_vec(rng, 2.0));
   const int frames = 4;
   x.frame_count = frames;
   for (int f = 1; f < frames; ++f) x.states_m_or_rad[static_cast<size_t>(f)] = artseg::test::random_uniform(rng, -0.8, 0.8);
-  for (size_t runs : {size_t{40}, size_t{1200}}) {
+  for (size_t runs : {size_t{40}, size_t{511}, size_t{512}, size_t{513}, size_t{1200}}) {
     std::vector<Correspondence> pairs;
     for (size_t k = 0; k < runs; ++k) {
       Correspondence c;

@@ -117,17 +117,21 @@ TEST_CASE("queries screened once make the pairs that testing them in every assoc
   estimate.joint = artseg::geometry::Joint::prismatic(Vec3(0.0, 0.0, -1.0));
   estimate.frame_count = 2;
   std::vector<Correspondence> tested(64), once(64);
-  const auto pairs = [&](const std::vector<uint32_t>& q, size_t n, bool is_screened, std::vector<Correspondence>& out) {
+  const auto pairs = [&](const std::vector<uint32_t>& q, size_t n, float screened_jump_m,
+                         std::vector<Correspondence>& out) {
     frames[1].queries = Span<const uint32_t>(q.data(), n);
-    frames[1].queries_screened = is_screened;
+    frames[1].screened_jump_m = screened_jump_m;
     bool truncated = false;
     return associate(Span<const AlignFrame>(frames.data(), frames.size()), estimate, false, 0.5, 0.2f, false,
                      Span<Correspondence>(out.data(), out.size()), &truncated, nullptr, 0.0,
                      static_cast<double>(kJumpM));
   };
-  const size_t n_tested = pairs(queries, queries.size(), false, tested);
-  const size_t n_once = pairs(screened, kept, true, once);
+  const size_t n_tested = pairs(queries, queries.size(), 0.0f, tested);
+  const size_t n_once = pairs(screened, kept, kJumpM, once);
   REQUIRE(n_tested == kept);
+  // Queries screened under another jump are tested again under this one.
+  std::vector<Correspondence> other(64);
+  CHECK(pairs(queries, queries.size(), 2.0f * kJumpM, other) == kept);
   REQUIRE(n_once == n_tested);
   for (size_t k = 0; k < n_once; ++k) {
     CHECK(once[k].p_a_m == tested[k].p_a_m);

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "app/run_estimate.hpp"
 #include "cli_runner.hpp"
 #include "io/atomic_file.hpp"
 #include "io/recording_writer.hpp"
@@ -375,6 +376,28 @@ TEST_CASE("estimate: the same recording twice gives identical bytes (--no-timing
     INFO(name);
     CHECK(artseg::io::read_file_bytes(scratch / ("a/masks/" + name)) ==
           artseg::io::read_file_bytes(scratch / ("b/masks/" + name)));
+  }
+}
+
+TEST_CASE("estimate: masks of frames the estimator let go are the same held or read again") {
+  // 18 frames, at most 15 buffered: the others reach the mask stage from the
+  // held frames or, beyond the budget, from their files. No budget: every one
+  // read again; room for 9 frames: the first 9 held, the rest read again; 16 MiB: all held.
+  const size_t frame_bytes = size_t{2} * kWidth * kHeight + (size_t{kWidth} * kHeight + 7) / 8;
+  std::vector<std::vector<artseg::io::MaskImage>> masks;
+  for (const size_t budget : {size_t{0}, 9 * frame_bytes, size_t{16} << 20}) {
+    artseg::app::EstimateOptions options;
+    options.held_frame_bytes = budget;
+    REQUIRE(options.config.max_frames < static_cast<uint32_t>(kFrames));  // some frames let go
+    const artseg::app::EstimateRun run = artseg::app::run_estimate(lid_recording().path(), options);
+    REQUIRE(run.result.status == "ok");
+    REQUIRE(run.result.masks.size() == static_cast<size_t>(kFrames));
+    masks.push_back(run.result.masks);
+  }
+  for (size_t k = 0; k < static_cast<size_t>(kFrames); ++k) {
+    INFO("frame " << k);
+    CHECK(masks[1][k].values == masks[0][k].values);
+    CHECK(masks[2][k].values == masks[0][k].values);
   }
 }
 

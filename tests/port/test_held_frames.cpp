@@ -17,9 +17,9 @@ io::DepthImage random_depth(std::mt19937_64& rng, int w, int h) {
 
 TEST_CASE("HeldFrames: frames back as pushed, within the budget") {
   std::mt19937_64 rng(1207);
-  const int w = 37, h = 11;  // 407 pixels: the mask bits end inside a word
+  const int w = 37, h = 11;  // 407 pixels: the mask bits end inside a byte
   const size_t depth_bytes = size_t{2} * w * h;
-  const size_t mask_bytes = 8 * ((static_cast<size_t>(w * h) + 63) / 64);
+  const size_t mask_bytes = (static_cast<size_t>(w * h) + 7) / 8;
   app::HeldFrames held(4, 2 * depth_bytes + mask_bytes);
   const io::DepthImage d0 = random_depth(rng, w, h), d1 = random_depth(rng, w, h), d2 = random_depth(rng, w, h);
   io::MaskImage m{w, h, std::vector<uint8_t>(static_cast<size_t>(w * h))};
@@ -46,6 +46,25 @@ TEST_CASE("HeldFrames: frames back as pushed, within the budget") {
   held.hold(2, d2, nullptr);  // room again
   CHECK(held.held(2));
   CHECK(held.depth(2).counts == d2.counts);
+  held.person_mask(2, values);  // held without a mask: all 0
+  CHECK(values == std::vector<uint8_t>(static_cast<size_t>(w * h), 0));
+}
+
+TEST_CASE("HeldFrames: a person mask of another size than the depth is not held") {
+  std::mt19937_64 rng(1213);
+  const int w = 16, h = 8;
+  app::HeldFrames held(3, size_t{1} << 20);
+  const io::DepthImage d = random_depth(rng, w, h);
+  const io::MaskImage narrow{w - 1, h, std::vector<uint8_t>(static_cast<size_t>((w - 1) * h), 1)};
+  const io::MaskImage short_values{w, h, std::vector<uint8_t>(static_cast<size_t>(w * h / 2), 1)};
+  held.hold(0, d, &narrow);
+  held.hold(1, d, &short_values);
+  CHECK_FALSE(held.held(0));
+  CHECK_FALSE(held.held(1));
+  CHECK(held.bytes_held() == 0);
+  std::vector<uint8_t> values(5, 9);
+  held.person_mask(0, values);  // not held: nothing
+  CHECK(values.empty());
 }
 
 }  // namespace

@@ -4,11 +4,13 @@
 // for every 15-bit input, on random complete codes up to 15 bits long; and
 // inflate on a stream whose literals have such long codes and end at the very
 // end of the output (the three-literals-per-refill path's last bytes).
+// Also: no code, a lone short or long code, and the lengths the builder refuses.
 #include <catch2/catch.hpp>
 
 #include <random>
 #include <vector>
 
+#include "io/codec_error.hpp"
 #include "io/deflate.hpp"
 #include "io/huffman_code_lengths.hpp"
 #include "io/huffman_decode_table.hpp"
@@ -20,28 +22,56 @@ namespace {
 namespace he = io::huffman_entry;
 constexpr int kMaxBits = io::deflate_format::kMaxCodeBits;
 
-// The symbol and code length of the code at the start of `bits` (first bit
-// lowest), read one bit at a time; symbol -1 if no code matches.
-std::pair<int, int> decode_bit_by_bit(const std::vector<uint8_t>& lengths, uint32_t bits) {
-  std::vector<int> count(kMaxBits + 1, 0);
-  for (uint8_t len : lengths) ++count[len];
-  count[0] = 0;
+// The canonical code of some lengths (RFC 1951 section 3.2.2): how many codes
+// each length has, and the symbols in code order (by length, then symbol).
+struct CanonicalCode {
+  std::vector<int> count = std::vector<int>(kMaxBits + 1, 0);
   std::vector<int> sorted;
-  for (int len = 1; len <= kMaxBits; ++len) {
-    for (size_t s = 0; s < lengths.size(); ++s) {
-      if (lengths[s] == len) sorted.push_back(static_cast<int>(s));
+  explicit CanonicalCode(const std::vector<uint8_t>& lengths) {
+    for (uint8_t len : lengths) ++count[len];
+    count[0] = 0;
+    for (int len = 1; len <= kMaxBits; ++len) {
+      for (size_t s = 0; s < lengths.size(); ++s) {
+        if (lengths[s] == len) sorted.push_back(static_cast<int>(s));
+      }
     }
   }
-  int code = 0, first = 0, index = 0;
-  for (int len = 1; len <= kMaxBits; ++len) {
-    code |= static_cast<int>(bits & 1u);
-    bits >>= 1;
-    if (code - first < count[static_cast<size_t>(len)]) return {sorted[static_cast<size_t>(index + code - first)], len};
-    index += count[static_cast<size_t>(len)];
-    first = (first + count[static_cast<size_t>(len)]) << 1;
-    code <<= 1;
+  // The symbol and code length of the code at the start of `bits` (first bit
+  // lowest), read one bit at a time; symbol -1 if no code matches.
+  std::pair<int, int> decode_bit_by_bit(uint32_t bits) const {
+    int code = 0, first = 0, index = 0;
+    for (int len = 1; len <= kMaxBits; ++len) {
+      code |= static_cast<int>(bits & 1u);
+      bits >>= 1;
+      if (code - first < count[static_cast<size_t>(len)]) return {sorted[static_cast<size_t>(index + code - first)], len};
+      index += count[static_cast<size_t>(len)];
+      first = (first + count[static_cast<size_t>(len)]) << 1;
+      code <<= 1;
+    }
+    return {-1, 0};
   }
-  return {-1, 0};
+};
+
+// The table of `lengths` against the bit-by-bit decoder for every 15-bit input.
+void check_table_against_canonical(const std::vector<uint8_t>& lengths, int primary_bits) {
+  const int symbols = static_cast<int>(lengths.size());
+  std::vector<uint32_t> entries(lengths.size());
+  for (size_t s = 0; s < entries.size(); ++s) entries[s] = he::make(he::kLiteral, static_cast<uint32_t>(s), 0);
+  io::HuffmanDecodeTable table;
+  io::build_huffman_decode_table(table, lengths.data(), symbols, primary_bits, entries.data(), "test");
+  const CanonicalCode canonical(lengths);
+  for (uint32_t bits = 0; bits < (1u << kMaxBits); ++bits) {
+    uint32_t e = table.primary[bits & ((1u << primary_bits) - 1)];
+    if (he::kind(e) == he::kLong) e = io::decode_long_code(table, e, bits);
+    const auto [symbol, len] = canonical.decode_bit_by_bit(bits);
+    if (symbol < 0) {
+      REQUIRE(he::kind(e) == he::kInvalid);
+    } else {
+      REQUIRE(he::kind(e) == he::kLiteral);
+      REQUIRE(static_cast<int>(he::value(e)) == symbol);
+      REQUIRE(static_cast<int>(he::code_bits(e)) == len);
+    }
+  }
 }
 
 // Frequencies falling geometrically (some symbols unused): long codes.
@@ -65,8 +95,6 @@ TEST_CASE("Huffman decode table: every 15-bit input decodes as the bit-by-bit ca
     int primary_bits;
   };
   for (const Alphabet a : {Alphabet{288, 11}, Alphabet{32, 9}, Alphabet{19, 7}}) {
-    std::vector<uint32_t> entries(static_cast<size_t>(a.symbols));
-    for (size_t s = 0; s < entries.size(); ++s) entries[s] = he::make(he::kLiteral, static_cast<uint32_t>(s), 0);
     int longest_seen = 0;
     for (int trial = 0; trial < 12; ++trial) {
       const double ratio = 0.55 + 0.03 * trial;
@@ -78,23 +106,51 @@ TEST_CASE("Huffman decode table: every 15-bit input decodes as the bit-by-bit ca
       for (uint8_t len : lengths) longest = std::max(longest, static_cast<int>(len));
       longest_seen = std::max(longest_seen, longest);
       CAPTURE(a.symbols, trial, longest);
-      io::HuffmanDecodeTable table;
-      io::build_huffman_decode_table(table, lengths.data(), a.symbols, a.primary_bits, entries.data(), "test");
-      for (uint32_t bits = 0; bits < (1u << kMaxBits); ++bits) {
-        uint32_t e = table.primary[bits & ((1u << a.primary_bits) - 1)];
-        if (he::kind(e) == he::kLong) e = io::decode_long_code(table, e, bits);
-        const auto [symbol, len] = decode_bit_by_bit(lengths, bits);
-        if (symbol < 0) {
-          REQUIRE(he::kind(e) == he::kInvalid);
-        } else {
-          REQUIRE(he::kind(e) == he::kLiteral);
-          REQUIRE(static_cast<int>(he::value(e)) == symbol);
-          REQUIRE(static_cast<int>(he::code_bits(e)) == len);
-        }
-      }
+      check_table_against_canonical(lengths, a.primary_bits);
     }
     // The secondary tables were exercised (the code-length alphabet, at most 7 bits, has none).
     if (a.symbols != 19) CHECK(longest_seen > a.primary_bits);
+  }
+}
+
+TEST_CASE("Huffman decode table: no code, one code (short or long), and the lengths it refuses") {
+  std::vector<uint32_t> entries(288);
+  for (size_t s = 0; s < entries.size(); ++s) entries[s] = he::make(he::kLiteral, static_cast<uint32_t>(s), 0);
+  io::HuffmanDecodeTable table;
+  const auto build = [&](const std::vector<uint8_t>& lengths, int primary_bits) {
+    io::build_huffman_decode_table(table, lengths.data(), static_cast<int>(lengths.size()), primary_bits,
+                                   entries.data(), "test");
+  };
+  SECTION("zero or one code: allowed (deflate's lone distance code), the rest of the space invalid") {
+    std::vector<uint8_t> none(32, 0);
+    check_table_against_canonical(none, 9);
+    std::vector<uint8_t> one_short(32, 0);
+    one_short[7] = 1;
+    check_table_against_canonical(one_short, 9);
+    std::vector<uint8_t> one_long(288, 0);
+    one_long[200] = 13;  // past the 11 primary bits: through a secondary table
+    check_table_against_canonical(one_long, 11);
+    std::vector<uint8_t> one_longest(288, 0);
+    one_longest[5] = 15;
+    check_table_against_canonical(one_longest, 11);
+  }
+  SECTION("a code of every length 1-15: complete; one code fewer is incomplete, one more over-subscribed") {
+    // Lengths 1, 2, ..., 15, 15: Kraft sum 1/2 + 1/4 + ... + 2^-15 + 2^-15 = 1.
+    std::vector<uint8_t> lengths(288, 0);
+    for (size_t s = 0; s < 15; ++s) lengths[s * 19] = static_cast<uint8_t>(s + 1);
+    lengths[287] = 15;
+    check_table_against_canonical(lengths, 11);
+    std::vector<uint8_t> fewer = lengths;
+    fewer[287] = 0;
+    CHECK_THROWS_AS(build(fewer, 11), io::CodecError);
+    std::vector<uint8_t> more = lengths;
+    more[286] = 15;
+    CHECK_THROWS_AS(build(more, 11), io::CodecError);
+  }
+  SECTION("over-subscribed at the first length: three 1-bit codes") {
+    std::vector<uint8_t> three(32, 0);
+    three[0] = three[1] = three[2] = 1;
+    CHECK_THROWS_AS(build(three, 9), io::CodecError);
   }
 }
 
