@@ -109,7 +109,9 @@ ARTSEG_API const char* artseg_joint_type_name(artseg_joint_type type);
 
 /* Every tunable constant of the method, named. artseg_config_default() fills
  * the defaults (the paper's and its authors' values unless a comment says why
- * not); artseg_config_validate() is the one place that checks ranges. */
+ * not); artseg_config_validate() is the one place that checks ranges. Every
+ * loss scale (circle_, line_, icp_, hand_loss_scale_m, revolute_bow_scale_m)
+ * is in [1e-6, 10] m: the losses divide by its square. */
 typedef struct artseg_config_t {
   /* Seed of every random choice (RANSAC). Same seed and input, same output. */
   uint64_t seed;
@@ -184,7 +186,7 @@ typedef struct artseg_config_t {
   double keypoint_min_confidence;
   uint32_t hand_min_keypoints;
   uint32_t hand_depth_window_px;
-  /* Eq. 6: C of the hand-distance weight, m. Default 0.2 (paper). */
+  /* Eq. 6: C of the hand-distance weight, m. Default 0.2 (paper). Range [0.001, 100]. */
   double hand_weight_c_m;
   /* Alignment schedule (authors): outer iterations 10, gate 0.5 m -> 0.05 m,
    * the first 7 iterations pair only the reference and adjacent frames,

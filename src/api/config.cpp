@@ -13,6 +13,14 @@ constexpr double kDegToRad = kPi / 180.0;
 // Range checks; the first failure's message names the field.
 // The smallest voxel edge of the clouds and queries, m.
 constexpr double kMinVoxelM = 0.001;
+// The smallest scale of a robust loss, m: a micrometre, far below any depth
+// camera's noise. The losses divide by its square, which for a scale below
+// ~1e-154 is 0 in double (a fuzzed icp_loss_scale_m of 1e-207 gave a NaN
+// alignment cost and a result with a NaN residual).
+constexpr double kMinLossScaleM = 1e-6;
+// The smallest C of Eq. 6, m: the hand weight 1 / (C + d)^2 is at most 1e6
+// (C is used as a float; a C that rounds to 0 gave an infinite weight at d = 0).
+constexpr double kMinHandWeightCM = 0.001;
 
 class Checker {
  public:
@@ -141,8 +149,8 @@ extern "C" artseg_status artseg_config_validate(const artseg_config_t* config, c
   check.count("ransac_iterations", config->ransac_iterations, 1, 100000);
   check.positive("ransac_inlier_distance_m", config->ransac_inlier_distance_m, 10.0);
   check.fraction("ransac_stop_inlier_fraction", config->ransac_stop_inlier_fraction);
-  check.positive("circle_loss_scale_m", config->circle_loss_scale_m, 10.0);
-  check.positive("line_loss_scale_m", config->line_loss_scale_m, 10.0);
+  check.in_range("circle_loss_scale_m", config->circle_loss_scale_m, kMinLossScaleM, 10.0);
+  check.in_range("line_loss_scale_m", config->line_loss_scale_m, kMinLossScaleM, 10.0);
   check.positive("revolute_min_swept_angle_rad", config->revolute_min_swept_angle_rad, kPi);
   check.positive("revolute_max_radius_m", config->revolute_max_radius_m, 100.0);
   check.positive("revolute_min_radius_m", config->revolute_min_radius_m, 100.0);
@@ -169,12 +177,12 @@ extern "C" artseg_status artseg_config_validate(const artseg_config_t* config, c
   check.fraction("keypoint_min_confidence", config->keypoint_min_confidence);
   check.count("hand_min_keypoints", config->hand_min_keypoints, 1, 21);
   check.count("hand_depth_window_px", config->hand_depth_window_px, 0, 7);
-  check.positive("hand_weight_c_m", config->hand_weight_c_m, 100.0);
+  check.in_range("hand_weight_c_m", config->hand_weight_c_m, kMinHandWeightCM, 100.0);
   check.count("icp_iterations", config->icp_iterations, 1, 1000);
   check.positive("icp_gate_start_m", config->icp_gate_start_m, 100.0);
   check.positive("icp_gate_end_m", config->icp_gate_end_m, 100.0);
   check.count("icp_local_iterations", config->icp_local_iterations, 0, 1000);
-  check.positive("icp_loss_scale_m", config->icp_loss_scale_m, 10.0);
+  check.in_range("icp_loss_scale_m", config->icp_loss_scale_m, kMinLossScaleM, 10.0);
   check.count("lm_iterations", config->lm_iterations, 1, 1000);
   check.in_range("icp_lm_cost_tolerance", config->icp_lm_cost_tolerance, 0.0, 0.5);
   check.count("point_to_plane", config->point_to_plane, 0, 1);
@@ -191,13 +199,13 @@ extern "C" artseg_status artseg_config_validate(const artseg_config_t* config, c
   check.positive("refine_gate_end_m", config->refine_gate_end_m, 10.0);
   check.count("refine_iterations", config->refine_iterations, 1, 1000);
   check.count("refine_max_points", config->refine_max_points, 10, 1000000);
-  check.positive("hand_loss_scale_m", config->hand_loss_scale_m, 10.0);
+  check.in_range("hand_loss_scale_m", config->hand_loss_scale_m, kMinLossScaleM, 10.0);
   check.in_range("type_depth_check_max_confidence", config->type_depth_check_max_confidence, 0.5, 1.0);
   check.in_range("type_revolute_cost_ratio", config->type_revolute_cost_ratio, 0.01, 10.0);
   check.positive("hand_jump_gate_m", config->hand_jump_gate_m, 100.0);
   check.count("min_frames", config->min_frames, 2, 15);
   check.at_most("min_frames", config->min_frames, "max_frames", config->max_frames);
-  check.positive("revolute_bow_scale_m", config->revolute_bow_scale_m, 10.0);
+  check.in_range("revolute_bow_scale_m", config->revolute_bow_scale_m, kMinLossScaleM, 10.0);
   check.in_range("revolute_min_log_odds", config->revolute_min_log_odds, 0.0, 100.0);
   return check.failed() ? ARTSEG_ERR_INVALID_CONFIG : ARTSEG_OK;
 }

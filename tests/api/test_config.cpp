@@ -53,6 +53,10 @@ TEST_CASE("each out-of-range field is named in the message") {
       {"revolute_min_radius_m", [](artseg_config_t& c) { c.revolute_min_radius_m = 2.0; }},
       {"min_motion_m", [](artseg_config_t& c) { c.min_motion_m = -0.1; }},
       {"revolute_bow_scale_m", [](artseg_config_t& c) { c.revolute_bow_scale_m = 0.0; }},
+      // Positive but so small that its square is 0 in double (the fuzzer's NaN alignment cost).
+      {"icp_loss_scale_m", [](artseg_config_t& c) { c.icp_loss_scale_m = 1e-207; }},
+      {"hand_loss_scale_m", [](artseg_config_t& c) { c.hand_loss_scale_m = 1e-7; }},
+      {"hand_weight_c_m", [](artseg_config_t& c) { c.hand_weight_c_m = 1e-50; }},
       {"revolute_min_log_odds", [](artseg_config_t& c) { c.revolute_min_log_odds = -1.0; }},
   };
   (void)nan;
@@ -77,4 +81,21 @@ TEST_CASE("validate handles NULL config and NULL or tiny message buffers") {
   char tiny[4] = {'x', 'x', 'x', 'x'};
   CHECK(artseg_config_validate(&config, tiny, sizeof tiny) == ARTSEG_ERR_INVALID_CONFIG);
   CHECK(tiny[3] == '\0');
+}
+
+TEST_CASE("the smallest loss scales and hand-weight C are accepted, just below them refused") {
+  artseg_config_t config;
+  artseg_config_default(&config);
+  config.icp_loss_scale_m = 1e-6;
+  config.circle_loss_scale_m = 1e-6;
+  config.line_loss_scale_m = 1e-6;
+  config.hand_loss_scale_m = 1e-6;
+  config.revolute_bow_scale_m = 1e-6;
+  config.hand_weight_c_m = 0.001;
+  CHECK(artseg_config_validate(&config, nullptr, 0) == ARTSEG_OK);
+  config.revolute_bow_scale_m = 0.99e-6;
+  CHECK(artseg_config_validate(&config, nullptr, 0) == ARTSEG_ERR_INVALID_CONFIG);
+  config.revolute_bow_scale_m = 1e-6;
+  config.hand_weight_c_m = 0.00099;
+  CHECK(artseg_config_validate(&config, nullptr, 0) == ARTSEG_ERR_INVALID_CONFIG);
 }
