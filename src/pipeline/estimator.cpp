@@ -606,7 +606,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   // No result from a non-finite cost or axis (a numerical failure the config's
   // ranges do not rule out): the alignment did not converge.
   bool finite = std::isfinite(result.residual_m) && std::isfinite(result.direction_uncertainty_deg) &&
-                std::isfinite(result.point_uncertainty_m);
+                std::isfinite(result.point_uncertainty_m) && std::isfinite(result.type_confidence);
   for (int a = 0; a < 3; ++a) finite = finite && std::isfinite(result.axis_direction[a]) && std::isfinite(result.axis_point[a]);
   if (!finite) return ARTSEG_ERR_NOT_CONVERGED;
   result.frames_used = static_cast<uint32_t>(used_count);
