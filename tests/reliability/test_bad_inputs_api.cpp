@@ -3,6 +3,7 @@
 // scene's ray caster; every other input is spoiled in one way at a time.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -698,4 +699,227 @@ TEST_CASE("trajectory fit: NaN, infinite, too few and motionless points") {
   }
   const std::vector<double> still(60, 1.0);
   CHECK(artseg_fit_track(nullptr, still.data(), 20, nullptr, &fit) == ARTSEG_ERR_DEGENERATE_MOTION);
+}
+
+// ---------------------------------------------------------------------------
+// Row: every config field at the extremes its range allows. A config that
+// artseg_config_validate() accepts must never give a crash, a NaN or a
+// result that breaks the header's promises (a fuzzed icp_loss_scale_m of
+// 1e-207 did: its square is 0 in double). One field at a time, at the
+// smallest and largest value of a logarithmic sweep the validator accepts,
+// the rest at defaults made cheap (the fuzz harness's bounds); the door is
+// rendered on a 48 x 36 camera, where it is segmented.
+// ---------------------------------------------------------------------------
+namespace {
+
+struct DoubleField {
+  const char* name;
+  double artseg_config_t::*member;
+};
+struct CountField {
+  const char* name;
+  uint32_t artseg_config_t::*member;
+  bool costly;  // its largest value makes an estimate slow or big: only the smallest is run
+};
+
+#define ARTSEG_DOUBLE(f) DoubleField{#f, &artseg_config_t::f}
+#define ARTSEG_COUNT(f, costly) CountField{#f, &artseg_config_t::f, costly}
+
+const DoubleField kDoubleFields[] = {
+    ARTSEG_DOUBLE(ransac_inlier_distance_m), ARTSEG_DOUBLE(ransac_stop_inlier_fraction),
+    ARTSEG_DOUBLE(circle_loss_scale_m), ARTSEG_DOUBLE(line_loss_scale_m),
+    ARTSEG_DOUBLE(revolute_min_swept_angle_rad), ARTSEG_DOUBLE(revolute_max_radius_m),
+    ARTSEG_DOUBLE(revolute_min_radius_m), ARTSEG_DOUBLE(min_motion_m), ARTSEG_DOUBLE(revolute_bow_scale_m),
+    ARTSEG_DOUBLE(revolute_min_log_odds), ARTSEG_DOUBLE(cloud_voxel_m), ARTSEG_DOUBLE(query_voxel_m),
+    ARTSEG_DOUBLE(roi_radius_m), ARTSEG_DOUBLE(min_depth_m), ARTSEG_DOUBLE(max_depth_m),
+    ARTSEG_DOUBLE(static_min_threshold_m), ARTSEG_DOUBLE(static_sigma_factor),
+    ARTSEG_DOUBLE(normal_max_depth_change), ARTSEG_DOUBLE(keypoint_min_confidence),
+    ARTSEG_DOUBLE(hand_weight_c_m), ARTSEG_DOUBLE(icp_gate_start_m), ARTSEG_DOUBLE(icp_gate_end_m),
+    ARTSEG_DOUBLE(icp_loss_scale_m), ARTSEG_DOUBLE(icp_lm_cost_tolerance), ARTSEG_DOUBLE(segment_tau_first_m),
+    ARTSEG_DOUBLE(segment_tau_m), ARTSEG_DOUBLE(segment_grazing_dot), ARTSEG_DOUBLE(segment_normal_dot),
+    ARTSEG_DOUBLE(cluster_tolerance_m), ARTSEG_DOUBLE(cluster_attach_m), ARTSEG_DOUBLE(refine_lambda),
+    ARTSEG_DOUBLE(refine_gate_start_m), ARTSEG_DOUBLE(refine_gate_end_m), ARTSEG_DOUBLE(hand_loss_scale_m),
+    ARTSEG_DOUBLE(type_depth_check_max_confidence), ARTSEG_DOUBLE(type_revolute_cost_ratio),
+    ARTSEG_DOUBLE(hand_jump_gate_m),
+};
+
+const CountField kCountFields[] = {
+    ARTSEG_COUNT(ransac_iterations, true), ARTSEG_COUNT(max_frames, false),
+    ARTSEG_COUNT(max_points_per_frame, true), ARTSEG_COUNT(max_queries_per_frame, true),
+    ARTSEG_COUNT(max_frame_records, true), ARTSEG_COUNT(person_grow_px, false),
+    ARTSEG_COUNT(normal_half_window_px, false), ARTSEG_COUNT(hand_min_keypoints, false),
+    ARTSEG_COUNT(hand_depth_window_px, false), ARTSEG_COUNT(icp_iterations, true),
+    ARTSEG_COUNT(icp_local_iterations, true), ARTSEG_COUNT(lm_iterations, true),
+    ARTSEG_COUNT(point_to_plane, false), ARTSEG_COUNT(cluster_min_points, false),
+    ARTSEG_COUNT(refine_rounds, false), ARTSEG_COUNT(refine_iterations, true),
+    ARTSEG_COUNT(refine_max_points, true), ARTSEG_COUNT(min_frames, false),
+};
+
+#undef ARTSEG_DOUBLE
+#undef ARTSEG_COUNT
+
+// The default config with the estimator's costly counts bounded (as fuzz_c_api does).
+artseg_config_t cheap_config() {
+  artseg_config_t c;
+  artseg_config_default(&c);
+  c.max_frames = 5;
+  c.min_frames = std::min(c.min_frames, c.max_frames);
+  c.ransac_iterations = 20;
+  c.max_points_per_frame = 160;
+  c.max_queries_per_frame = 24;
+  c.max_frame_records = 32;
+  c.icp_iterations = 3;
+  c.icp_local_iterations = 2;
+  c.lm_iterations = 3;
+  c.refine_iterations = 3;
+  c.refine_rounds = 2;
+  c.refine_max_points = 128;
+  c.cluster_min_points = 8;
+  return c;
+}
+
+// The smallest and largest accepted values of a sweep (nothing if none is accepted).
+template <typename T, typename Set>
+std::vector<T> accepted_extremes(const std::vector<T>& sweep, Set set) {
+  std::vector<T> accepted;
+  for (const T value : sweep) {
+    artseg_config_t c = cheap_config();
+    set(c, value);
+    if (artseg_config_validate(&c, nullptr, 0) == ARTSEG_OK) accepted.push_back(value);
+  }
+  if (accepted.size() > 2) accepted = {accepted.front(), accepted.back()};
+  return accepted;
+}
+
+// The door on a 48 x 36 camera: 6 frames opening it by 0.9 rad.
+struct SmallDoor {
+  artseg::test::MiniScene scene = door();
+  artseg_camera_t camera{};
+  std::vector<uint16_t> background;
+  std::vector<std::vector<uint16_t>> depth;
+  std::vector<std::vector<float>> keypoints;
+  SmallDoor() {
+    scene.camera.width = 48;
+    scene.camera.height = 36;
+    scene.camera.fx = scene.camera.fy = 28.0 * 48 / 32.0;
+    scene.camera.cx = 24.0;
+    scene.camera.cy = 18.0;
+    camera = artseg::test::to_c_camera(scene.camera);
+    std::vector<uint8_t> part;
+    scene.render(0.0, background, part);
+    for (int k = 0; k < 6; ++k) {
+      const double state = 0.9 * k / 5.0;
+      depth.emplace_back();
+      scene.render(state, depth.back(), part);
+      keypoints.push_back(scene.keypoints(state));
+    }
+  }
+};
+
+bool finite3(const double* v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+// The whole call sequence under `config`; every promise of the header checked.
+// Returns whether the estimate was OK.
+bool check_estimate_contract(const SmallDoor& s, const artseg_config_t& config) {
+  artseg_estimator* e = nullptr;
+  REQUIRE(artseg_create(&config, &s.camera, nullptr, 0, &e) == ARTSEG_OK);
+  REQUIRE(artseg_set_background(e, s.background.data(), s.camera.width) == ARTSEG_OK);
+  for (size_t k = 0; k < s.depth.size(); ++k) {
+    CHECK(artseg_push_frame(e, s.depth[k].data(), s.camera.width, s.keypoints[k].data(), nullptr, 0,
+                            static_cast<double>(k)) == ARTSEG_OK);
+  }
+  artseg_result_t r;
+  const artseg_status status = artseg_estimate(e, &r);
+  CHECK(static_cast<int>(status) >= 0);
+  CHECK(status < ARTSEG_STATUS_COUNT);
+  if (status != ARTSEG_OK) {
+    CHECK(r.type == ARTSEG_JOINT_UNKNOWN);
+  } else {
+    CHECK((r.type == ARTSEG_JOINT_PRISMATIC || r.type == ARTSEG_JOINT_REVOLUTE));
+    CHECK(finite3(r.axis_direction));
+    CHECK(finite3(r.axis_point));
+    const double* d = r.axis_direction;
+    CHECK(std::abs(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - 1.0) < 1e-6);
+    CHECK(r.type_confidence >= 0.5);
+    CHECK(r.type_confidence <= 1.0);
+    CHECK(std::isfinite(r.range[0]));
+    CHECK(std::isfinite(r.range[1]));
+    CHECK(r.range[0] <= r.range[1]);
+    CHECK(std::isfinite(r.residual_m));
+    CHECK(r.residual_m >= 0.0);
+    CHECK(std::isfinite(r.direction_uncertainty_deg));
+    CHECK(std::isfinite(r.point_uncertainty_m));
+    CHECK(r.frames_used >= 1);
+    CHECK(r.frames_used <= ARTSEG_MAX_FRAMES);
+    const size_t w = static_cast<size_t>(s.camera.width);
+    std::vector<uint8_t> mask(w * static_cast<size_t>(s.camera.height));
+    for (size_t k = 0; k < s.depth.size(); ++k) {
+      double state = 0.0;
+      const artseg_status st = artseg_frame_state(e, k, &state);
+      CHECK((st == ARTSEG_OK || st == ARTSEG_ERR_FRAME_NOT_BUFFERED));
+      if (st == ARTSEG_OK) CHECK(std::isfinite(state));
+      const artseg_status sm = artseg_mask_from_depth(e, s.depth[k].data(), w, nullptr, 0, 0.5, mask.data(), w);
+      CHECK(sm == ARTSEG_OK);
+      for (uint8_t m : mask) CHECK((m == 0 || m == 255));
+    }
+  }
+  artseg_destroy(e);
+  return status == ARTSEG_OK;
+}
+
+}  // namespace
+
+TEST_CASE("every config field at the extremes its range allows: a status, and OK results keep the header's promises") {
+  const SmallDoor s;
+  {
+    INFO("the cheap defaults themselves estimate the door");
+    artseg_config_t c = cheap_config();
+    REQUIRE(artseg_config_validate(&c, nullptr, 0) == ARTSEG_OK);
+    artseg_estimator* e = nullptr;
+    REQUIRE(artseg_create(&c, &s.camera, nullptr, 0, &e) == ARTSEG_OK);
+    REQUIRE(artseg_set_background(e, s.background.data(), s.camera.width) == ARTSEG_OK);
+    for (size_t k = 0; k < s.depth.size(); ++k) {
+      REQUIRE(artseg_push_frame(e, s.depth[k].data(), s.camera.width, s.keypoints[k].data(), nullptr, 0,
+                                static_cast<double>(k)) == ARTSEG_OK);
+    }
+    artseg_result_t r;
+    CHECK(artseg_estimate(e, &r) == ARTSEG_OK);
+    artseg_destroy(e);
+  }
+  const std::vector<double> sweep = {-1e300, -10.0, -1.0, -0.5, -1e-300, 0.0, 1e-300, 1e-200, 1e-150, 1e-100,
+                                     1e-40, 1e-20, 1e-12, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 0.01,
+                                     0.1, 0.5, 0.99, 1.0, 3.0, 3.14, 10.0, 100.0, 1e3, 1e6,
+                                     1e12, 1e100, 1e300};
+  int runs = 0, solved = 0;
+  for (const DoubleField& f : kDoubleFields) {
+    const auto set = [&](artseg_config_t& c, double v) { c.*(f.member) = v; };
+    const std::vector<double> extremes = accepted_extremes(sweep, set);
+    CHECK(!extremes.empty());
+    for (const double v : extremes) {
+      artseg_config_t c = cheap_config();
+      set(c, v);
+      INFO(f.name << " = " << v);
+      if (check_estimate_contract(s, c)) ++solved;
+      ++runs;
+    }
+  }
+  const std::vector<uint32_t> counts = {0u, 1u, 2u, 3u, 4u, 5u, 7u, 8u, 10u, 15u, 16u, 21u, 22u, 64u, 65u, 100u,
+                                        1000u, 100000u, 1000000u, 10000000u, 0xFFFFFFFFu};
+  for (const CountField& f : kCountFields) {
+    const auto set = [&](artseg_config_t& c, uint32_t v) { c.*(f.member) = v; };
+    std::vector<uint32_t> extremes = accepted_extremes(counts, set);
+    CHECK(!extremes.empty());
+    if (f.costly && extremes.size() == 2) extremes.pop_back();
+    for (const uint32_t v : extremes) {
+      artseg_config_t c = cheap_config();
+      set(c, v);
+      INFO(f.name << " = " << v);
+      if (check_estimate_contract(s, c)) ++solved;
+      ++runs;
+    }
+  }
+  // Most extremes still solve the door (not a test of refusals alone).
+  INFO(solved << " of " << runs << " runs solved the door");
+  CHECK(runs > 80);
+  CHECK(solved > runs / 2);
 }
