@@ -58,6 +58,16 @@ overall=0
 # What failed, repeated after the summary (CI may show only the end of the output).
 FAILURE_NOTES=""
 note_failure() { FAILURE_NOTES+="$*"$'\n'; }
+# build_errors LOG: a failed build's first compiler, linker and CMake errors.
+build_errors() { grep -E -m 20 -e ': (fatal )?error:' -e 'CMake Error' -e 'undefined reference' -e '^FAILED:' "$1" || true; }
+# test_failures LOG: ctest's list of failed tests, or the log's end when it has none.
+test_failures() {
+  if grep -q 'The following tests FAILED' "$1"; then
+    sed -n '/The following tests FAILED/,$p' "$1" | head -n 20
+  else
+    tail -n 20 "$1"
+  fi
+}
 t_start=$(date +%s)
 
 banner() { printf '\n=== %s ===\n' "$*"; }
@@ -83,7 +93,7 @@ run_tree() {
     BUILD_S[$preset]=$(( $(date +%s) - t0 ))
     RESULT[$preset]="BUILD FAILED"; COUNTS[$preset]="-"; TEST_S[$preset]=0
     overall=1
-    note_failure "$preset build: $(grep -E -m 20 'error|Error' "$log.build")"
+    note_failure "$preset build: $(build_errors "$log.build")"
     return 0
   fi
   t1=$(date +%s)
@@ -104,7 +114,7 @@ run_tree() {
     RESULT[$preset]="ok"
   else
     RESULT[$preset]="TESTS FAILED"; overall=1
-    note_failure "$preset: $(sed -n '/The following tests FAILED/,$p' "$log" | head -n 20)"
+    note_failure "$preset: $(test_failures "$log")"
   fi
 }
 
@@ -116,12 +126,14 @@ run_install() {
     if [[ -n "${RESULT[dev]:-}" ]]; then
       RESULT[install]="SKIPPED (dev build failed)"; COUNTS[install]="-"
       BUILD_S[install]=0; TEST_S[install]=0; overall=1
+      note_failure "install: skipped, the dev build failed"
       return 0
     fi
     banner "install: configure + build the dev tree"
     if ! { cmake --preset dev && cmake --build --preset dev -j "$JOBS"; } 2>&1 | tee "$log.build"; then
       RESULT[install]="BUILD FAILED"; COUNTS[install]="-"
       BUILD_S[install]=$(( $(date +%s) - t0 )); TEST_S[install]=0; overall=1
+      note_failure "install build: $(build_errors "$log.build")"
       return 0
     fi
   fi
@@ -131,7 +143,12 @@ run_install() {
   ctest --preset dev -L '^install$' 2>&1 | tee "$log" || rc=$?
   TEST_S[install]=$(( $(date +%s) - t1 ))
   COUNTS[install]="$(ctest_counts "$log")"
-  if [[ $rc -eq 0 ]]; then RESULT[install]="ok"; else RESULT[install]="TESTS FAILED"; overall=1; fi
+  if [[ $rc -eq 0 ]]; then
+    RESULT[install]="ok"
+  else
+    RESULT[install]="TESTS FAILED"; overall=1
+    note_failure "install: $(test_failures "$log")"
+  fi
 }
 
 # The fuzz tree (build + corpus replay through run_tree), then each target

@@ -73,7 +73,7 @@ typedef enum artseg_status {
   ARTSEG_ERR_WRONG_CALL_ORDER,  /* e.g. a frame pushed before the background */
   ARTSEG_ERR_TOO_FEW_FRAMES,    /* fewer usable frames than an estimate needs */
   ARTSEG_ERR_NO_HAND,           /* the hand was not detected in enough frames */
-  ARTSEG_ERR_NOT_CONVERGED,     /* the depth alignment did not converge */
+  ARTSEG_ERR_NOT_CONVERGED,     /* the depth alignment did not converge (no pairs, or a non-finite result) */
   ARTSEG_ERR_NO_SEGMENTATION,   /* no moving part attached to the hand was found */
   ARTSEG_ERR_FRAME_NOT_BUFFERED, /* that frame's data is no longer held: hand it in again */
   ARTSEG_STATUS_COUNT           /* sentinel, not a status */
@@ -127,8 +127,10 @@ typedef struct artseg_config_t {
   double circle_loss_scale_m;
   /* Scale of the Cauchy loss in the line refinement, m. Default 0.01 (same as the circle). */
   double line_loss_scale_m;
-  /* The paper's type rule: a circle whose swept angle exceeds this is revolute.
-   * Default 30 degrees (paper SIII-A). Range (0, pi). */
+  /* The paper's bare type rule: a circle whose swept angle exceeds this is
+   * revolute. Default 30 degrees (paper SIII-A). Range (0, pi]. Kept for
+   * callers and comparisons: the estimator decides the type by the rule of
+   * revolute_bow_scale_m and revolute_min_log_odds below, not by this angle. */
   double revolute_min_swept_angle_rad;
   /* A circle with a larger radius is no real door, lid or oven door: a line. Default 1.5 m. */
   double revolute_max_radius_m;
@@ -172,7 +174,7 @@ typedef struct artseg_config_t {
   double min_depth_m;
   double max_depth_m;
   /* Static pixel threshold: max(static_min_threshold_m, static_sigma_factor * sigma_z(z)).
-   * Defaults 0.02 m (authors) and 3. */
+   * Defaults 0.02 m (authors) and 3. Ranges [1e-4, 1] m and [0.01, 100]. */
   double static_min_threshold_m;
   double static_sigma_factor;
   /* The person mask is grown by this many pixels. Default 4 (authors). */
@@ -452,9 +454,12 @@ ARTSEG_API size_t artseg_frame_count(const artseg_estimator* estimator);
 
 /* Estimates from the frames pushed so far (callable any time; it allocates
  * nothing). On ARTSEG_OK fills *result; otherwise *result is zeroed with type
- * UNKNOWN. Errors: ARTSEG_ERR_WRONG_CALL_ORDER (no background),
+ * UNKNOWN, but for result->timing (the stages' times up to the failure).
+ * Errors: ARTSEG_ERR_WRONG_CALL_ORDER (no background),
  * ARTSEG_ERR_TOO_FEW_FRAMES, ARTSEG_ERR_NO_HAND, ARTSEG_ERR_DEGENERATE_MOTION,
- * ARTSEG_ERR_NOT_CONVERGED, ARTSEG_ERR_NO_SEGMENTATION. */
+ * ARTSEG_ERR_NOT_CONVERGED (the alignment made no pairs, or its residual,
+ * uncertainty, type confidence, axis or a frame's state is not finite: never
+ * an OK result with a NaN), ARTSEG_ERR_NO_SEGMENTATION. */
 ARTSEG_API artseg_status artseg_estimate(artseg_estimator* estimator, artseg_result_t* result);
 
 /* The joint state of pushed frame frame_index (0 = the first after the

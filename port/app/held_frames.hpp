@@ -21,8 +21,8 @@ class HeldFrames {
   HeldFrames(size_t frame_count, size_t budget_bytes);
 
   // Keeps the frame's depth (and person mask, if given) when it fits the
-  // budget. A person mask of another size than the depth image: not held (the
-  // frame is read again, and refused there as it was when pushed).
+  // budget. A person mask of another size than the depth image is not held
+  // (the recording reader refuses such frames; this guards the unpacking).
   void hold(size_t position, const io::DepthImage& depth, const io::MaskImage* person_mask);
   bool held(size_t position) const { return frames_[position].held; }
   const io::DepthImage& depth(size_t position) const { return frames_[position].depth; }

@@ -29,8 +29,9 @@ struct AlignFrame {
   const geometry::PinholeCamera* camera = nullptr;
   cloud::DepthView depth;
   // The jump (m) under which the queries on mixed depth pixels were dropped
-  // already (drop_mixed_depth_queries), 0 if they were not: association tests
-  // them again only under a different depth_edge_jump_m.
+  // already (drop_mixed_depth_queries), 0 if they were not: association does
+  // not test them under the same jump, and tests the ones kept under another
+  // (the dropped ones stay dropped: screening only removes queries).
   float screened_jump_m = 0.0f;
 };
 

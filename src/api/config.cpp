@@ -18,9 +18,14 @@ constexpr double kMinVoxelM = 0.001;
 // ~1e-154 is 0 in double (a fuzzed icp_loss_scale_m of 1e-207 gave a NaN
 // alignment cost and a result with a NaN residual).
 constexpr double kMinLossScaleM = 1e-6;
-// The smallest C of Eq. 6, m: the hand weight 1 / (C + d)^2 is at most 1e6
-// (C is used as a float; a C that rounds to 0 gave an infinite weight at d = 0).
+// The smallest C of Eq. 6, m: a frame's hand weight 1 / (C + d)^2 is at most
+// 1e6, a pair's (two frames' weights) 1e12 (C is used as a float; a C that
+// rounds to 0 gave an infinite weight at d = 0).
 constexpr double kMinHandWeightCM = 0.001;
+// The smallest static threshold, m, and sigma factor: the mask state divides
+// depth differences by the threshold (a subnormal one made them infinite).
+constexpr double kMinStaticThresholdM = 1e-4;
+constexpr double kMinStaticSigmaFactor = 0.01;
 
 class Checker {
  public:
@@ -169,8 +174,8 @@ extern "C" artseg_status artseg_config_validate(const artseg_config_t* config, c
   check.positive("min_depth_m", config->min_depth_m, 100.0);
   check.positive("max_depth_m", config->max_depth_m, 100.0);
   check.less("min_depth_m", config->min_depth_m, "max_depth_m", config->max_depth_m);
-  check.positive("static_min_threshold_m", config->static_min_threshold_m, 1.0);
-  check.positive("static_sigma_factor", config->static_sigma_factor, 100.0);
+  check.in_range("static_min_threshold_m", config->static_min_threshold_m, kMinStaticThresholdM, 1.0);
+  check.in_range("static_sigma_factor", config->static_sigma_factor, kMinStaticSigmaFactor, 100.0);
   check.count("person_grow_px", config->person_grow_px, 0, 64);
   check.count("normal_half_window_px", config->normal_half_window_px, 1, 64);
   check.positive("normal_max_depth_change", config->normal_max_depth_change, 10.0);

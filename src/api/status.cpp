@@ -29,7 +29,7 @@ constexpr StatusText kStatusTable[] = {
      "the call came out of order (set the background before pushing frames)"},
     {ARTSEG_ERR_TOO_FEW_FRAMES, "too_few_frames", "fewer usable frames than an estimate needs"},
     {ARTSEG_ERR_NO_HAND, "no_hand", "the hand was not detected in enough frames"},
-    {ARTSEG_ERR_NOT_CONVERGED, "not_converged", "the depth alignment did not converge"},
+    {ARTSEG_ERR_NOT_CONVERGED, "not_converged", "the depth alignment did not converge (no pairs, or a non-finite result)"},
     {ARTSEG_ERR_NO_SEGMENTATION, "no_segmentation",
      "no moving part attached to the hand was found"},
     {ARTSEG_ERR_FRAME_NOT_BUFFERED, "frame_not_buffered",

@@ -603,11 +603,12 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
                           ? std::sqrt(2.0 * report.final_cost / static_cast<double>(report.pair_count))
                           : 0.0;
   uncertainty(last_lm, j.type, result);
-  // No result from a non-finite cost or axis (a numerical failure the config's
-  // ranges do not rule out): the alignment did not converge.
+  // No result from a non-finite cost, axis or state (a numerical failure the
+  // config's ranges do not rule out): the alignment did not converge.
   bool finite = std::isfinite(result.residual_m) && std::isfinite(result.direction_uncertainty_deg) &&
                 std::isfinite(result.point_uncertainty_m) && std::isfinite(result.type_confidence);
   for (int a = 0; a < 3; ++a) finite = finite && std::isfinite(result.axis_direction[a]) && std::isfinite(result.axis_point[a]);
+  for (int f = 1; f < joint.frame_count; ++f) finite = finite && std::isfinite(joint.states_m_or_rad[static_cast<size_t>(f)]);
   if (!finite) return ARTSEG_ERR_NOT_CONVERGED;
   result.frames_used = static_cast<uint32_t>(used_count);
   for (int f = 0; f < used_count; ++f) {

@@ -129,9 +129,11 @@ TEST_CASE("queries screened once make the pairs that testing them in every assoc
   const size_t n_tested = pairs(queries, queries.size(), 0.0f, tested);
   const size_t n_once = pairs(screened, kept, kJumpM, once);
   REQUIRE(n_tested == kept);
-  // Queries screened under another jump are tested again under this one.
+  // Queries screened under another jump are tested again under this one;
+  // marked as screened under this jump, they are not tested: all of them pair.
   std::vector<Correspondence> other(64);
   CHECK(pairs(queries, queries.size(), 2.0f * kJumpM, other) == kept);
+  CHECK(pairs(queries, queries.size(), kJumpM, other) == queries.size());
   REQUIRE(n_once == n_tested);
   for (size_t k = 0; k < n_once; ++k) {
     CHECK(once[k].p_a_m == tested[k].p_a_m);

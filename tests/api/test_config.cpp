@@ -83,7 +83,7 @@ TEST_CASE("validate handles NULL config and NULL or tiny message buffers") {
   CHECK(tiny[3] == '\0');
 }
 
-TEST_CASE("the smallest loss scales and hand-weight C are accepted, just below them refused") {
+TEST_CASE("the smallest loss scales, static thresholds and hand-weight C are accepted, just below them refused") {
   artseg_config_t config;
   artseg_config_default(&config);
   config.icp_loss_scale_m = 1e-6;
@@ -93,6 +93,19 @@ TEST_CASE("the smallest loss scales and hand-weight C are accepted, just below t
   config.revolute_bow_scale_m = 1e-6;
   config.hand_weight_c_m = 0.001;
   CHECK(artseg_config_validate(&config, nullptr, 0) == ARTSEG_OK);
+  config.static_min_threshold_m = 1e-4;
+  config.static_sigma_factor = 0.01;
+  CHECK(artseg_config_validate(&config, nullptr, 0) == ARTSEG_OK);
+  for (double artseg_config_t::*scale : {&artseg_config_t::icp_loss_scale_m, &artseg_config_t::circle_loss_scale_m,
+                                         &artseg_config_t::line_loss_scale_m, &artseg_config_t::hand_loss_scale_m,
+                                         &artseg_config_t::revolute_bow_scale_m, &artseg_config_t::static_min_threshold_m,
+                                         &artseg_config_t::static_sigma_factor, &artseg_config_t::hand_weight_c_m}) {
+    artseg_config_t below = config;
+    below.*scale *= 0.99;
+    CHECK(artseg_config_validate(&below, nullptr, 0) == ARTSEG_ERR_INVALID_CONFIG);
+    below.*scale = 5e-324;  // the smallest subnormal
+    CHECK(artseg_config_validate(&below, nullptr, 0) == ARTSEG_ERR_INVALID_CONFIG);
+  }
   config.revolute_bow_scale_m = 0.99e-6;
   CHECK(artseg_config_validate(&config, nullptr, 0) == ARTSEG_ERR_INVALID_CONFIG);
   config.revolute_bow_scale_m = 1e-6;

@@ -48,7 +48,7 @@ TEST_CASE("pack_mask_bits into too few bytes writes only zeros; unpack_mask_bits
   CHECK(short_bits == std::vector<uint8_t>(23, 0));
   std::vector<uint8_t> bits(24);
   pack_mask_bits(mask.data(), static_cast<size_t>(width), width, height, Span<uint8_t>(bits.data(), bits.size()));
-  std::vector<uint8_t> values(mask.size() + 20, 7);  // 20 pixels beyond the bits' 192: they read 0
+  std::vector<uint8_t> values(mask.size() + 20, 7);  // 20 beyond the mask's 185 pixels (13 beyond the bits' 192): 0
   artseg::cloud::unpack_mask_bits(Span<const uint8_t>(bits.data(), bits.size()), Span<uint8_t>(values.data(), values.size()));
   for (size_t k = 0; k < values.size(); ++k) {
     INFO("pixel " << k);

@@ -886,7 +886,7 @@ TEST_CASE("every config field at the extremes its range allows: a status, and OK
     CHECK(artseg_estimate(e, &r) == ARTSEG_OK);
     artseg_destroy(e);
   }
-  const std::vector<double> sweep = {-1e300, -10.0, -1.0, -0.5, -1e-300, 0.0, 1e-300, 1e-200, 1e-150, 1e-100,
+  const std::vector<double> sweep = {-1e300, -10.0, -1.0, -0.5, -1e-300, -5e-324, 0.0, 5e-324, 1e-300, 1e-200, 1e-150, 1e-100,
                                      1e-40, 1e-20, 1e-12, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 0.01,
                                      0.1, 0.5, 0.99, 1.0, 3.0, 3.14, 10.0, 100.0, 1e3, 1e6,
                                      1e12, 1e100, 1e300};
