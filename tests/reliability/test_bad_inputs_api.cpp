@@ -873,35 +873,28 @@ TEST_CASE("every config field at the extremes its range allows: a status, and OK
   const SmallDoor s;
   {
     INFO("the cheap defaults themselves estimate the door");
-    artseg_config_t c = cheap_config();
-    REQUIRE(artseg_config_validate(&c, nullptr, 0) == ARTSEG_OK);
-    artseg_estimator* e = nullptr;
-    REQUIRE(artseg_create(&c, &s.camera, nullptr, 0, &e) == ARTSEG_OK);
-    REQUIRE(artseg_set_background(e, s.background.data(), s.camera.width) == ARTSEG_OK);
-    for (size_t k = 0; k < s.depth.size(); ++k) {
-      REQUIRE(artseg_push_frame(e, s.depth[k].data(), s.camera.width, s.keypoints[k].data(), nullptr, 0,
-                                static_cast<double>(k)) == ARTSEG_OK);
-    }
-    artseg_result_t r;
-    CHECK(artseg_estimate(e, &r) == ARTSEG_OK);
-    artseg_destroy(e);
+    REQUIRE(check_estimate_contract(s, cheap_config()));
   }
   const std::vector<double> sweep = {-1e300, -10.0, -1.0, -0.5, -1e-300, -5e-324, 0.0, 5e-324, 1e-300, 1e-200, 1e-150, 1e-100,
                                      1e-40, 1e-20, 1e-12, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 0.01,
                                      0.1, 0.5, 0.99, 1.0, 3.0, 3.14, 10.0, 100.0, 1e3, 1e6,
                                      1e12, 1e100, 1e300};
   int runs = 0, solved = 0;
+  // The cheap config with one field set to each of `values`, checked.
+  const auto run_each = [&](const char* name, const auto& values, const auto& set) {
+    for (const auto v : values) {
+      artseg_config_t c = cheap_config();
+      set(c, v);
+      INFO(name << " = " << v);
+      if (check_estimate_contract(s, c)) ++solved;
+      ++runs;
+    }
+  };
   for (const DoubleField& f : kDoubleFields) {
     const auto set = [&](artseg_config_t& c, double v) { c.*(f.member) = v; };
     const std::vector<double> extremes = accepted_extremes(sweep, set);
     CHECK(!extremes.empty());
-    for (const double v : extremes) {
-      artseg_config_t c = cheap_config();
-      set(c, v);
-      INFO(f.name << " = " << v);
-      if (check_estimate_contract(s, c)) ++solved;
-      ++runs;
-    }
+    run_each(f.name, extremes, set);
   }
   const std::vector<uint32_t> counts = {0u, 1u, 2u, 3u, 4u, 5u, 7u, 8u, 10u, 15u, 16u, 21u, 22u, 64u, 65u, 100u,
                                         1000u, 100000u, 1000000u, 10000000u, 0xFFFFFFFFu};
@@ -910,13 +903,7 @@ TEST_CASE("every config field at the extremes its range allows: a status, and OK
     std::vector<uint32_t> extremes = accepted_extremes(counts, set);
     CHECK(!extremes.empty());
     if (f.costly && extremes.size() == 2) extremes.pop_back();
-    for (const uint32_t v : extremes) {
-      artseg_config_t c = cheap_config();
-      set(c, v);
-      INFO(f.name << " = " << v);
-      if (check_estimate_contract(s, c)) ++solved;
-      ++runs;
-    }
+    run_each(f.name, extremes, set);
   }
   // Most extremes still solve the door (not a test of refusals alone).
   INFO(solved << " of " << runs << " runs solved the door");
