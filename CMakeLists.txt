@@ -34,6 +34,7 @@ include(GNUInstallDirs)
 include(ArtsegWarnings)
 include(ArtsegSanitizers)
 include(ArtsegFuzz)
+include(ArtsegDebugInfo)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nanoflann 1.4 REQUIRED)

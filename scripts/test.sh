@@ -16,6 +16,9 @@
 #   ./scripts/test.sh                 all steps
 #   ./scripts/test.sh dev aarch64     only these steps (in the order given)
 # Build trees are build/<preset> and are reused (incremental) when they exist.
+# Under CI (CI set; or ARTSEG_PRUNE_TREES=1) a tree is deleted once its step is over,
+# all but the dev tree, which the install step reuses: the seven trees take several
+# GB, the CI machine's disk may be small. ARTSEG_PRUNE_TREES=0 keeps them.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -53,13 +56,31 @@ SANITIZER_ENV=(
 FUZZ_SECONDS="${ARTSEG_FUZZ_SECONDS:-30}"
 FUZZ_TARGETS=(fuzz_manifest fuzz_keypoints fuzz_trajectory fuzz_png fuzz_c_api)
 
+# Prune finished trees (see above): default on under CI, off otherwise.
+if [[ -n "${CI:-}" ]]; then PRUNE_TREES="${ARTSEG_PRUNE_TREES:-1}"; else PRUNE_TREES="${ARTSEG_PRUNE_TREES:-0}"; fi
+
 declare -A RESULT=() COUNTS=() BUILD_S=() TEST_S=()
 overall=0
 # What failed, repeated after the summary (CI may show only the end of the output).
 FAILURE_NOTES=""
 note_failure() { FAILURE_NOTES+="$*"$'\n'; }
 # build_errors LOG: a failed build's first compiler, linker and CMake errors.
-build_errors() { grep -E -m 20 -e ': (fatal )?error:' -e 'CMake Error' -e 'undefined reference' -e '^FAILED:' "$1" || true; }
+build_errors() {
+  grep -E -m 20 -e ': (fatal )?error:' -e 'Fatal error:' -e 'No space left on device' -e 'CMake Error' \
+    -e 'undefined reference' -e '^FAILED:' "$1" || true
+}
+# Free space (MB) on the build trees' file system, and the least seen so far.
+free_mb() { df -Pm "$ROOT/build" | awk 'NR == 2 { print $4 }'; }
+FREE_START_MB="$(free_mb)"; FREE_MIN_MB="$FREE_START_MB"
+note_free() { local f; f="$(free_mb)"; (( f < FREE_MIN_MB )) && FREE_MIN_MB="$f"; return 0; }
+# prune_tree PRESET: delete build/PRESET when PRUNE_TREES is 1 (a fuzzer's crash
+# inputs, build/fuzz/fuzz-artifacts, are kept).
+prune_tree() {
+  [[ "$PRUNE_TREES" == 1 && -d "$ROOT/build/$1" ]] || return 0
+  note_free
+  find "$ROOT/build/$1" -mindepth 1 -maxdepth 1 ! -name fuzz-artifacts -exec rm -rf {} +
+  echo "test.sh: pruned build/$1 (ARTSEG_PRUNE_TREES=0 keeps it)"
+}
 # test_failures LOG: ctest's list of failed tests, or the log's end when it has none.
 test_failures() {
   if grep -q 'The following tests FAILED' "$1"; then
@@ -200,7 +221,12 @@ for step in "${STEPS[@]}"; do
     fuzz) run_fuzz ;;
     *) run_tree "$step" ;;
   esac
+  note_free
+  case "$step" in dev | install) ;; *) prune_tree "$step" ;; esac
 done
+if grep -q -s 'No space left on device' "$LOG_DIR"/*.log*; then
+  note_failure "disk: a step ran out of space ('No space left on device'; ${FREE_START_MB} MB were free at the start)"
+fi
 
 total_s=$(( $(date +%s) - t_start ))
 passed_sum=0; total_sum=0
@@ -216,6 +242,7 @@ for step in "${STEPS[@]}"; do
   fi
 done
 echo "elapsed: ${total_s} s (logs in build/logs/)"
+echo "disk: ${FREE_START_MB} MB free at the start, ${FREE_MIN_MB} MB at the least (between steps)"
 echo "total: ${passed_sum} passed, $((total_sum - passed_sum)) failed"
 if [[ -n "$FAILURE_NOTES" ]]; then
   banner "failures (details above and in build/logs/)"
