@@ -40,6 +40,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nanoflann 1.4 REQUIRED)
 
 add_subdirectory(src)
+# The port's thread pool (standard library only) builds in every tree, the
+# core-only ones included: test_threads runs the estimator through it.
+add_subdirectory(port/threads)
 
 if(ARTSEG_BUILD_PORT)
   add_subdirectory(port)

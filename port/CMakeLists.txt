@@ -10,7 +10,7 @@ find_package(CLI11 2.1 REQUIRED)
 add_library(artseg_port STATIC)
 target_include_directories(artseg_port PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(artseg_port
-  PUBLIC artseg_internal nlohmann_json::nlohmann_json
+  PUBLIC artseg_internal artseg_thread_pool nlohmann_json::nlohmann_json
   PRIVATE ArtsegOpenCV::imgproc)
 artseg_set_warnings(artseg_port)
 

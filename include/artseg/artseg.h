@@ -27,7 +27,10 @@
  *       - distinct estimators are independent: used from different threads
  *         at once, each gives bitwise the results it gives alone;
  *       - a clock set with artseg_set_clock is called on the thread that
- *         calls into its estimator.
+ *         calls into its estimator;
+ *       - a parallel-for set with artseg_set_parallel_for may run the
+ *         estimator's tasks on other threads; the results are bitwise the
+ *         same for any number of tasks, and without one.
  */
 #ifndef ARTSEG_ARTSEG_H
 #define ARTSEG_ARTSEG_H
@@ -422,6 +425,24 @@ ARTSEG_API void artseg_destroy(artseg_estimator* estimator);
  * fixed origin. NULL disables timing. The port layer offers a POSIX one. */
 ARTSEG_API artseg_status artseg_set_clock(artseg_estimator* estimator, double (*now_s)(void* user),
                                           void* user);
+
+/* A parallel-for the platform provides, for the alignment's nearest-neighbour
+ * search (the pairs of every ICP iteration). run(user, task_count, task,
+ * context) must call task(context, i) exactly once for every i in
+ * [0, task_count), on any threads in any order or at once, and return only
+ * when every call has returned; task_count is at most max_tasks. The tasks
+ * only read the estimator and write disjoint parts of its buffers, so the
+ * result, states and masks are bitwise those of the serial search (the pairs
+ * are gathered in the serial order), whatever the number of tasks. run NULL
+ * (the default) or max_tasks 1: the search runs on the calling thread.
+ * ARTSEG_ERR_NULL_ARGUMENT for a NULL estimator, ARTSEG_ERR_INVALID_ARGUMENT
+ * for max_tasks outside [1, ARTSEG_MAX_TASKS] (the setting is then unchanged).
+ * The port layer offers a thread pool (port/threads/thread_pool.hpp). */
+#define ARTSEG_MAX_TASKS 64
+typedef void (*artseg_task_fn)(void* context, uint32_t task_index);
+typedef void (*artseg_parallel_for_fn)(void* user, uint32_t task_count, artseg_task_fn task, void* context);
+ARTSEG_API artseg_status artseg_set_parallel_for(artseg_estimator* estimator, artseg_parallel_for_fn run,
+                                                 void* user, uint32_t max_tasks);
 
 /* The scene before the manipulation, nobody in view, the part at state 0.
  * depth: height rows of stride_px >= width counts; copied, caller keeps it.

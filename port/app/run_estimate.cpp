@@ -9,6 +9,7 @@
 #include "io/openpose_keypoints.hpp"
 #include "io/pinhole_camera.hpp"
 #include "io/recording_reader.hpp"
+#include "threads/thread_pool.hpp"
 
 namespace artseg::app {
 namespace {
@@ -66,6 +67,9 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
   if (config.max_frame_records < frame_total && frame_total <= kMaxFrameRecords) {
     config.max_frame_records = static_cast<uint32_t>(frame_total);
   }
+  // Made before the estimator, so that it outlives it.
+  std::unique_ptr<threads::ThreadPool> pool;
+  if (options.threads > 1) pool = std::make_unique<threads::ThreadPool>(options.threads);
   artseg_estimator* raw = nullptr;
   const artseg_status created = artseg_create(&config, &camera, nullptr, 0, &raw);
   if (created != ARTSEG_OK) {
@@ -74,6 +78,14 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
   }
   EstimatorPtr estimator(raw);
   artseg_set_clock(estimator.get(), &monotonic_seconds, nullptr);
+  if (pool != nullptr) {
+    const artseg_status set =
+        artseg_set_parallel_for(estimator.get(), &threads::ThreadPool::parallel_for, pool.get(), pool->threads());
+    if (set != ARTSEG_OK) {
+      run.result = failure(set, "setting the thread pool");
+      return run;
+    }
+  }
 
   report(options, "reading background", 1, 1);
   const io::DepthImage background = io::read_background_depth(dir, manifest);

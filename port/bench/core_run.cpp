@@ -4,20 +4,24 @@
 
 #include <valgrind/callgrind.h>
 
+#include <memory>
+
+#include "app/posix_clock.hpp"
 #include "bench/cpu_clock.hpp"
 #include "bench/heap_counter.hpp"
 #include "bench/push_order.hpp"
 #include "io/pinhole_camera.hpp"
+#include "threads/thread_pool.hpp"
 
 namespace artseg::bench {
-namespace {
-
-double now_ms() { return cpu_ms(); }
-
-}  // namespace
 
 CoreRun run_core(const LoadedWorkload& workload, const CoreRunOptions& options) {
   CoreRun run;
+  double (*const clock_s)(void*) = options.wall_clock ? &app::monotonic_seconds : &cpu_seconds;
+  const auto now_ms = [clock_s] { return 1e3 * clock_s(nullptr); };
+  // Made before the estimator, so that it outlives it.
+  std::unique_ptr<threads::ThreadPool> pool;
+  if (options.threads > 1) pool = std::make_unique<threads::ThreadPool>(options.threads);
   const artseg_camera_t camera = io::c_camera(workload.recording.camera, workload.recording.depth_unit_m);
   const auto width = static_cast<size_t>(camera.width);
   run.memory_required = artseg_memory_required(&options.config, &camera);
@@ -25,7 +29,10 @@ CoreRun run_core(const LoadedWorkload& workload, const CoreRunOptions& options) 
   artseg_estimator* estimator = nullptr;
   run.create_status = artseg_create(&options.config, &camera, buffer.data(), buffer.size(), &estimator);
   if (run.create_status != ARTSEG_OK) return run;
-  artseg_set_clock(estimator, &cpu_seconds, nullptr);
+  artseg_set_clock(estimator, clock_s, nullptr);
+  if (pool != nullptr) {
+    artseg_set_parallel_for(estimator, &threads::ThreadPool::parallel_for, pool.get(), pool->threads());
+  }
   artseg_set_background(estimator, workload.recording.background_depth.counts.data(), width);
 
   const size_t frames = workload.frames.size();

@@ -19,6 +19,12 @@ struct CoreRunOptions {
   bool person_masks = true;
   // Under valgrind --collect-atstart=no: collect instructions in this region only.
   enum class Instrument { kNone, kPush, kEstimate } instrument = Instrument::kNone;
+  // The alignment's search through a thread pool of this many threads
+  // (artseg_set_parallel_for); 1: none.
+  uint32_t threads = 1;
+  // Time with the wall clock (CLOCK_MONOTONIC) instead of this thread's CPU
+  // time: what a run on several threads saves is only seen on the wall.
+  bool wall_clock = false;
   CoreRunOptions() { artseg_config_default(&config); }
 };
 

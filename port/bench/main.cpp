@@ -40,6 +40,7 @@ struct Options {
   bool json = false;
   bool smoke = false;
   bool callgrind = false;
+  uint32_t threads = 1;  // > 1: the 1-thread against n-thread wall-clock comparison
   std::string callgrind_child;  // internal: the region to collect in this run
 };
 
@@ -84,6 +85,7 @@ int run(const Options& o) {
   std::vector<WorkloadFigures> figures;
   MeasureOptions measure;
   measure.repetitions = o.repetitions;
+  measure.threads = o.threads;
   measure.artseg_exe = o.artseg_exe;
   measure.out_dir = io::join_path(o.work_dir, "cli-out");
   for (const std::string& scene : o.scenes) {
@@ -161,6 +163,9 @@ int main(int argc, char** argv) {
   app.add_option("--csv", o.csv_path, "write the scaling figures as CSV");
   app.add_option("--plot", o.plot_path, "write the scaling plot (PNG)");
   app.add_flag("--json", o.json, "JSON on stdout instead of the table");
+  app.add_option("--threads", o.threads,
+                 "also time the estimate on the wall clock with the search on this many threads against one")
+      ->check(CLI::Range(1u, static_cast<unsigned>(ARTSEG_MAX_TASKS)));
   app.add_flag("--smoke", o.smoke, "a quick check: 1 repetition of a short Kinect v2 recording, no scaling");
   app.add_flag("--callgrind", o.callgrind,
                "instruction counts of the pushes and of one estimate under valgrind's callgrind");

@@ -10,6 +10,58 @@
 #include "bench/heap_counter.hpp"
 
 namespace artseg::bench {
+namespace {
+
+// The result's fields, timing aside, as bytes (field by field: no padding).
+std::vector<unsigned char> result_bytes(const artseg_result_t& r) {
+  std::vector<unsigned char> out;
+  const auto append = [&out](const auto& field) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&field);
+    out.insert(out.end(), p, p + sizeof field);
+  };
+  append(r.type);
+  append(r.type_confidence);
+  append(r.axis_direction);
+  append(r.axis_point);
+  append(r.range);
+  append(r.residual_m);
+  append(r.iterations);
+  append(r.direction_uncertainty_deg);
+  append(r.point_uncertainty_m);
+  append(r.frames_used);
+  append(r.frames_used_index);
+  append(r.segmented_points);
+  return out;
+}
+
+ThreadFigures measure_threads(const LoadedWorkload& workload, const MeasureOptions& options) {
+  ThreadFigures fig;
+  fig.threads = options.threads;
+  std::vector<double> estimate_1, estimate_n, alignment_1, alignment_n;
+  CoreRunOptions one;
+  one.wall_clock = true;
+  one.masks = false;
+  CoreRunOptions many = one;
+  many.threads = options.threads;
+  for (int rep = 0; rep < options.repetitions; ++rep) {
+    const CoreRun a = run_core(workload, one);
+    const CoreRun b = run_core(workload, many);
+    estimate_1.push_back(a.estimate_ms);
+    estimate_n.push_back(b.estimate_ms);
+    alignment_1.push_back(a.result.timing.alignment_ms);
+    alignment_n.push_back(b.result.timing.alignment_ms);
+    fig.identical = fig.identical && a.status == b.status && result_bytes(a.result) == result_bytes(b.result);
+  }
+  fig.estimate_1 = summarize(estimate_1);
+  fig.estimate_n = summarize(estimate_n);
+  fig.alignment_1 = summarize(alignment_1);
+  fig.alignment_n = summarize(alignment_n);
+  if (fig.estimate_n.median > 0.0) fig.speedup_estimate = fig.estimate_1.median / fig.estimate_n.median;
+  if (fig.alignment_n.median > 0.0) fig.speedup_alignment = fig.alignment_1.median / fig.alignment_n.median;
+  return fig;
+}
+
+}  // namespace
 
 WorkloadFigures measure_workload(const LoadedWorkload& workload, const MeasureOptions& options) {
   WorkloadFigures fig;
@@ -44,6 +96,7 @@ WorkloadFigures measure_workload(const LoadedWorkload& workload, const MeasureOp
   }
   for (auto& [name, values] : samples) fig.stage_ms[name] = summarize(values);
   fig.push_stages = push_breakdown(workload, core.config);
+  if (options.threads > 1) fig.thread_figures = measure_threads(workload, options);
 
   if (!options.end_to_end) return fig;
   std::vector<double> floor, floor_artseg, in_process, cli, cli_wall;

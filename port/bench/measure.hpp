@@ -16,6 +16,18 @@ struct MeasureOptions {
   bool end_to_end = true;  // floor, in-process run_estimate and the CLI child
   std::string artseg_exe;  // empty: no CLI child
   std::string out_dir;     // the CLI child's --out
+  // > 1: also the estimate on the wall clock with the search on this many
+  // threads against one thread, repetitions interleaved.
+  uint32_t threads = 1;
+};
+
+// The estimate on the wall clock, one thread against MeasureOptions::threads.
+struct ThreadFigures {
+  uint32_t threads = 1;
+  Summary estimate_1, estimate_n;    // wall ms
+  Summary alignment_1, alignment_n;  // wall ms (the C API's timing)
+  double speedup_estimate = 0.0, speedup_alignment = 0.0;  // medians, 1 thread / n threads
+  bool identical = true;  // every result field (timing aside) the same bytes
 };
 
 struct WorkloadFigures {
@@ -37,6 +49,7 @@ struct WorkloadFigures {
   size_t heap_peak_in_process = 0;  // bytes above what was live before run_estimate
   uint64_t push_allocations = 0;    // over all pushes of one run
   uint64_t estimate_allocations = 0;
+  ThreadFigures thread_figures;  // threads == 1: not measured
 };
 
 WorkloadFigures measure_workload(const LoadedWorkload& workload, const MeasureOptions& options);

@@ -76,6 +76,14 @@ std::string format_table(const std::vector<WorkloadFigures>& figures, int repeti
       }
       out += line("  heap peak of run_estimate      %.1f MB", static_cast<double>(f.heap_peak_in_process) / kMb);
     }
+    const ThreadFigures& t = f.thread_figures;
+    if (t.threads > 1) {
+      out += line("  wall ms, search on 1 / %u threads: estimate %s / %s = %.2fx, alignment %s / %s = %.2fx; "
+                  "results %s",
+                  t.threads, spread(t.estimate_1).c_str(), spread(t.estimate_n).c_str(), t.speedup_estimate,
+                  spread(t.alignment_1).c_str(), spread(t.alignment_n).c_str(), t.speedup_alignment,
+                  t.identical ? "identical" : "DIFFERENT");
+    }
     out += line("  memory_required %.1f MB; allocations: push_frame %llu (all pushes), estimate %llu",
                 static_cast<double>(f.memory_required) / kMb, static_cast<unsigned long long>(f.push_allocations),
                 static_cast<unsigned long long>(f.estimate_allocations));
@@ -138,6 +146,17 @@ nlohmann::json figures_json(const std::vector<WorkloadFigures>& figures, const s
                          {"ratio_cli", f.ratio_cli},
                          {"cli_status", f.cli_status},
                          {"cli_peak_rss_mb", f.cli_peak_rss_mb}};
+    }
+    const ThreadFigures& t = f.thread_figures;
+    if (t.threads > 1) {
+      w["threads"] = {{"threads", t.threads},
+                      {"estimate_wall_ms_1", summary_json(t.estimate_1)},
+                      {"estimate_wall_ms_n", summary_json(t.estimate_n)},
+                      {"alignment_wall_ms_1", summary_json(t.alignment_1)},
+                      {"alignment_wall_ms_n", summary_json(t.alignment_n)},
+                      {"speedup_estimate", t.speedup_estimate},
+                      {"speedup_alignment", t.speedup_alignment},
+                      {"identical", t.identical}};
     }
     w["memory"] = {{"memory_required_bytes", f.memory_required},
                    {"heap_peak_in_process_bytes", f.heap_peak_in_process},

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "artseg/artseg.h"
 #include "cli/command_registry.hpp"
 #include "eval/catalog.hpp"
 #include "io/atomic_file.hpp"
@@ -58,6 +59,9 @@ CommandRun setup(CLI::App& app) {
                  "the full estimator's seed (RANSAC) instead of the default; a few seeds show the figures' spread");
   app.add_option("--render-seed-offset", options->catalog.render_seed_offset,
                  "added to every scene's render seed: another take of each scene (give it its own --cache)");
+  app.add_option("--threads", options->catalog.threads,
+                 "threads for the estimator's nearest-neighbour searches (the same table for any count)")
+      ->check(CLI::Range(1u, static_cast<unsigned>(ARTSEG_MAX_TASKS)));
   app.add_flag("--quiet", options->quiet, "no progress on stderr");
   return [options] { return run_catalog(*options); };
 }

@@ -28,6 +28,7 @@ struct Options {
   bool quiet = false;
   uint64_t seed = 0;
   bool seed_set = false;
+  uint32_t threads = 1;
 };
 
 // The stable status name of a recording that cannot be read (the estimator's
@@ -73,6 +74,7 @@ int run(const Options& o) {
   app::EstimateOptions options;
   options.use_person_masks = !o.no_person_masks;
   if (o.seed_set) options.config.seed = o.seed;
+  options.threads = o.threads;
   options.progress = [progress](const char* stage, size_t done, size_t total) { (*progress)(stage, done, total); };
   try {  // fail before the long run if the output folder cannot be made
     io::make_directories(o.out_dir);
@@ -134,6 +136,10 @@ CommandRun setup(CLI::App& app) {
   app.add_flag("--no-person-masks", options->no_person_masks, "ignore the recording's person masks");
   app.add_flag("--no-timing", options->no_timing, "leave timing_ms out (byte-identical reruns)");
   app.add_flag("--quiet", options->quiet, "no progress on stderr");
+  app.add_option("--threads", options->threads,
+                 "threads for the alignment's nearest-neighbour search (same output for any count)")
+      ->check(CLI::Range(1u, static_cast<unsigned>(ARTSEG_MAX_TASKS)))
+      ->default_val(1);
   app.add_option("--seed", options->seed, "seed of the random choices (RANSAC)")->each([options](const std::string&) {
     options->seed_set = true;
   });

@@ -93,6 +93,7 @@ CatalogRow run_method(const std::string& method, const CachedRecording& recordin
       app::EstimateOptions estimate;
       estimate.use_person_masks = options.use_person_masks;
       if (options.seed) estimate.config.seed = *options.seed;
+      estimate.threads = options.threads;
       const Clock::time_point start = Clock::now();
       app::EstimateRun run = app::run_estimate(recording.recording_dir, estimate);
       // A failed run has no timing_ms; its row still shows how long it took.

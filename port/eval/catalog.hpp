@@ -53,6 +53,9 @@ struct CatalogOptions {
   // Added to every scene's render seed (ensure_rendered): another take of
   // each scene. Give each offset its own cache_dir, or every run re-renders.
   uint64_t render_seed_offset = 0;
+  // Threads for the estimator's searches (app::EstimateOptions::threads): the
+  // same table for any count, which is what a run with 2 checks.
+  uint32_t threads = 1;
   std::function<void(const std::string&)> log;  // progress lines; may be empty
 };
 

@@ -11,6 +11,7 @@
 #include "cloud/image_view.hpp"
 #include "geometry/camera.hpp"
 #include "solve/levenberg_marquardt.hpp"
+#include "util/parallel_for.hpp"
 #include "util/span.hpp"
 
 namespace artseg::align {
@@ -71,6 +72,9 @@ struct IcpSchedule {
   // face-normal hold the rule tilted drawer_shallow_desk (3.70 -> 9.42 deg on
   // take 0): the two belong together.
   double depth_edge_jump_m = 0.05;
+  // The platform's parallel-for for the association (none: serial); the
+  // pairs are the same either way (associate).
+  ParallelFor parallel;
 };
 
 struct IcpReport {
@@ -104,10 +108,14 @@ double gate_at(const IcpSchedule& schedule, int iteration);
 // With depth_edge_jump_m > 0, a query on a mixed depth pixel of its own
 // frame (mixed_depth_pixel) makes no pair (tested here unless the frame's
 // screened_jump_m says they were screened under this jump before).
+// With a parallel-for, runs of (from, to) frame pairs are searched as tasks,
+// each into its own part of out, and the pairs gathered in the serial order:
+// out and *truncated are what the serial loop gives, bit for bit.
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
                  double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
                  bool* truncated, const JointEstimate* visibility_estimate = nullptr,
-                 double hidden_margin_m = 0.0, double depth_edge_jump_m = 0.0);
+                 double hidden_margin_m = 0.0, double depth_edge_jump_m = 0.0,
+                 const ParallelFor& parallel = ParallelFor{});
 
 // Runs the schedule from the estimate in place. pair_buffer bounds the pairs.
 // The visibility of the pairs is judged under the estimate it starts from.

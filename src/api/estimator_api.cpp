@@ -127,6 +127,18 @@ extern "C" artseg_status artseg_set_clock(artseg_estimator* estimator, double (*
   return ARTSEG_OK;
 }
 
+extern "C" artseg_status artseg_set_parallel_for(artseg_estimator* estimator, artseg_parallel_for_fn run,
+                                                 void* user, uint32_t max_tasks) {
+  if (estimator == nullptr) return ARTSEG_ERR_NULL_ARGUMENT;
+  if (max_tasks < 1 || max_tasks > ARTSEG_MAX_TASKS) return ARTSEG_ERR_INVALID_ARGUMENT;
+  artseg::ParallelFor parallel;
+  parallel.run = run;
+  parallel.user = user;
+  parallel.max_tasks = max_tasks;
+  estimator->impl->set_parallel_for(parallel);
+  return ARTSEG_OK;
+}
+
 extern "C" artseg_status artseg_set_background(artseg_estimator* estimator, const uint16_t* depth,
                                                size_t stride_px) {
   if (estimator == nullptr || depth == nullptr) return ARTSEG_ERR_NULL_ARGUMENT;

@@ -355,7 +355,7 @@ size_t Estimator::segment_pass(const segment::CandidateSettings& candidates, con
                                                      images.data(), static_cast<size_t>(joint.frame_count))};
   // The clusters' queue is free until select_attached_clusters: the candidates' scratch.
   segment::find_candidates(clouds, joint, candidates, segment_min_state(joint), part_flags_.first(n), visibility,
-                           cluster_queue_.first(n));
+                           cluster_queue_.first(n), settings_.icp.parallel);
   return segment::select_attached_clusters(
       background_cloud_, Span<const Eigen::Vector3f>(hands_ref_m.data(), hand_count), settings_.clusters,
       segment::ClusterScratch{cluster_of_, cluster_queue_}, part_flags_.first(n));

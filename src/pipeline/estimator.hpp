@@ -43,6 +43,13 @@ class Estimator {
             double depth_unit_m, Arena arena);
 
   void set_clock(Clock clock) { clock_ = clock; }
+  // The platform's parallel-for for the alignment's association (icp.hpp).
+  // The platform's parallel-for for the searches of the alignment, the
+  // candidates and the refinement (each gives what it gives serially).
+  void set_parallel_for(ParallelFor parallel) {
+    settings_.icp.parallel = parallel;
+    settings_.refine.parallel = parallel;
+  }
 
   artseg_status set_background(const uint16_t* depth, size_t stride_px);
   artseg_status push_frame(const uint16_t* depth, size_t stride_px, const float* keypoints_uvc,

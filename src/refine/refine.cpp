@@ -2,6 +2,8 @@
 
 #include "align/alignment_problem.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -56,9 +58,8 @@ size_t geometric_pairs(Span<const cloud::FrameCloud* const> frames, Span<const u
   const auto gate = static_cast<float>(gate_m);
   const auto facing_dot = static_cast<float>(settings.facing_dot);
   const auto occlusion = static_cast<float>(settings.occlusion_m);
-  PairSink sink{out, 0, truncated};
-  for (size_t f = 1; f < frames.size(); ++f) {
-    if (frames[f] == nullptr || frames[f]->count == 0) continue;
+  // Frame f's pairs into sink: false when it filled up.
+  const auto frame_pairs = [&](size_t f, PairSink& sink) {
     const bool frame_checked = checked && f < views.images.size();
     const geometry::RigidMotion motion = estimate.motion_b_from_a(0, static_cast<int>(f));
     const Eigen::Matrix3f rotation = motion.rotation.cast<float>();
@@ -76,7 +77,7 @@ size_t geometric_pairs(Span<const cloud::FrameCloud* const> frames, Span<const u
         const bool hidden = measured.z() < moved.z() - occlusion;  // behind something nearer
         if (std::abs(moved_normal.dot(moved - measured)) <= gate &&
             !sink.add(p, measured, settings.point_to_plane ? moved_normal : Eigen::Vector3f::Zero(), weight, f)) {
-          return sink.count;
+          return false;
         }
         if (hidden) continue;
       }
@@ -85,11 +86,52 @@ size_t geometric_pairs(Span<const cloud::FrameCloud* const> frames, Span<const u
       const auto index = static_cast<size_t>(nn.index);
       if (!sink.add(p, frames[f]->positions_m[index],
                     settings.point_to_plane ? frames[f]->normals[index] : Eigen::Vector3f::Zero(), weight, f)) {
-        return sink.count;
+        return false;
       }
     }
+    return true;
+  };
+  const auto serial = [&]() {
+    PairSink sink{out, 0, truncated};
+    for (size_t f = 1; f < frames.size(); ++f) {
+      if (frames[f] == nullptr || frames[f]->count == 0) continue;
+      if (!frame_pairs(f, sink)) return sink.count;
+    }
+    return sink.count;
+  };
+  // With a parallel-for: runs of frames as tasks, each frame into its own
+  // share of out (at most two pairs per segmented point: its bound, when out
+  // holds every frame's), then moved together in frame order: the serial
+  // pairs. Without room for the bounds the serial loop runs.
+  const size_t per_frame = checked ? 2 * segmented : segmented;
+  std::array<size_t, align::kMaxAlignFrames> frame_of{};
+  size_t jobs = 0;
+  bool listed = true;  // false: more frames than an alignment holds (not called so)
+  for (size_t f = 1; f < frames.size() && listed; ++f) {
+    if (frames[f] == nullptr || frames[f]->count == 0) continue;
+    if (jobs == frame_of.size()) listed = false;
+    else frame_of[jobs++] = f;
   }
-  return sink.count;
+  const auto tasks = static_cast<uint32_t>(std::min<size_t>(settings.parallel.tasks(), jobs));
+  if (!listed || tasks <= 1 || per_frame * jobs > out.size()) return serial();
+  std::array<size_t, align::kMaxAlignFrames> counts{};
+  auto task = [&](uint32_t t) {
+    for (size_t j = jobs * t / tasks; j < jobs * (t + 1) / tasks; ++j) {
+      bool cut = false;
+      PairSink sink{Span<align::Correspondence>(out.data() + per_frame * j, per_frame), 0, &cut};
+      frame_pairs(frame_of[j], sink);  // a share holds its bound: never full
+      counts[j] = sink.count;
+    }
+  };
+  settings.parallel.for_each(tasks, task);
+  size_t count = 0;
+  for (size_t j = 0; j < jobs; ++j) {
+    if (count != per_frame * j) {
+      std::copy(out.data() + per_frame * j, out.data() + per_frame * j + counts[j], out.data() + count);
+    }
+    count += counts[j];
+  }
+  return count;
 }
 
 }  // namespace

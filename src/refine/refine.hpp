@@ -81,6 +81,9 @@ struct RefineSettings {
   // it (the edges' and corners' normals, tilted by the depth's mixed pixels,
   // left out: with them the drawers' fronts came out 1-4 deg off).
   double face_normal_trim_dot = 0.99;  // cos 8 deg
+  // The platform's parallel-for for the geometric pairs' search (none:
+  // serial); the pairs are the same either way.
+  ParallelFor parallel;
 };
 
 // The hand of one alignment frame (frame 0, the background, has none).

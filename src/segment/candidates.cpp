@@ -78,7 +78,7 @@ void mark_possible_small(const cloud::FrameCloud& reference, Span<const cloud::F
 // unsearched (see mark_possible_small): the same flags, fewer searches.
 size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align::JointEstimate& estimate,
                        const CandidateSettings& settings, double min_motion, Span<uint8_t> out_flags,
-                       const Visibility& visibility, Span<uint32_t> scratch) {
+                       const Visibility& visibility, Span<uint32_t> scratch, const ParallelFor& parallel) {
   const cloud::FrameCloud& reference = *frames[0];
   const int frame_count = std::min(static_cast<int>(frames.size()), align::kMaxAlignFrames);
   const FrameMotions motions(estimate, frame_count);
@@ -102,12 +102,12 @@ size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align:
                      !(settings.normal_penalty_m2 < 0.0);
   if (prune) mark_possible_small(reference, frames, motions, votes, frame_count, tau, scratch);
 
-  // Each frame's last neighbour found: reference points in a row lie near
-  // each other, so it bounds the next search (the same answer, found sooner).
-  std::array<int32_t, align::kMaxAlignFrames> hints;
-  hints.fill(-1);
+  // Each frame's last neighbour found (per range of points, below):
+  // reference points in a row lie near each other, so it bounds the next
+  // search (the same answer, found sooner).
+  using Hints = std::array<int32_t, align::kMaxAlignFrames>;
   // One frame's vote from a search within `radius`.
-  const auto vote = [&](size_t fi, const Eigen::Vector3f& moved, const Eigen::Vector3f& moved_normal,
+  const auto vote = [&](Hints& hints, size_t fi, const Eigen::Vector3f& moved, const Eigen::Vector3f& moved_normal,
                         float radius, bool full) {
     const cloud::FrameCloud& target = *frames[fi];
     const cloud::Neighbor nn = target.tree.nearest(moved, radius, hints[fi]);
@@ -133,76 +133,96 @@ size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align:
   const auto candidate_with = [&](size_t contributed, size_t small) {
     return contributed >= min_frames && contributed / 2 < small;
   };
-  size_t count = 0;
-  for (size_t k = 0; k < reference.count; ++k) {
-    out_flags[k] = 0;
-    // The frames that may give a small value (all without the pruning).
-    const uint32_t possible = prune ? scratch[k] & voting : voting;
-    if (possible == 0) continue;  // no frame can give a small value
-    const Eigen::Vector3f& normal = reference.normals[k];
-    if (normal.squaredNorm() < 0.5f) continue;  // no normal: cannot be judged
-    const Eigen::Vector3f& p = reference.positions_m[k];
-    size_t small = 0, large = 0, unknown = 0;
-    std::array<uint8_t, align::kMaxAlignFrames> unknown_frames{};
-    const auto judge = [&](size_t fi) {
-      const Eigen::Vector3f moved = motions.moved(fi, p);
-      const Eigen::Vector3f moved_normal = motions.rotation[fi] * normal;
-      if (moved.normalized().dot(moved_normal) > static_cast<float>(settings.grazing_dot)) return;
-      if (!in_view(visibility, fi, moved, tau)) return;
-      switch (vote(fi, moved, moved_normal, short_radius, short_is_full)) {
-        case Vote::kSmall: ++small; break;
-        case Vote::kLarge: ++large; break;
-        case Vote::kUnknown: unknown_frames[unknown++] = static_cast<uint8_t>(fi); break;
-        case Vote::kNone: break;
-      }
-    };
-    for (int f = 1; f < frame_count; ++f) {
-      if ((possible >> f) & 1u) judge(static_cast<size_t>(f));
-    }
-    if (small == 0) continue;  // the median cannot be below tau^2
-    // The other voting frames add no small value, only large ones or none:
-    // once every count they can lead to gives the same answer, they need no
-    // search.
-    uint32_t rest = voting & ~possible;
-    size_t rest_count = 0;
-    for (uint32_t r = rest; r != 0; r &= r - 1) ++rest_count;
-    int decided = -1;  // -1: not yet, else the answer
-    for (int f = 1; f < frame_count && rest != 0; ++f) {
-      if (((rest >> f) & 1u) == 0) continue;
-      const size_t fewest = small + large;
-      if (!(fewest / 2 < small)) {
-        decided = 0;
-        break;
-      }
-      if (candidate_with(fewest, small) && candidate_with(fewest + unknown + rest_count, small)) {
-        decided = 1;
-        break;
-      }
-      judge(static_cast<size_t>(f));
-      rest &= ~(1u << f);
-      --rest_count;
-    }
-    // The unknown frames add between 0 and `unknown` values, all large. The
-    // counts that make a candidate form the range [min_frames, 2 small - 1]:
-    // the far search is needed only when that range holds some but not all of
-    // the possible counts.
-    const size_t fewest = small + large, most = fewest + unknown;
-    bool candidate = decided >= 0 ? decided == 1 : candidate_with(fewest, small) && candidate_with(most, small);
-    if (decided < 0 && !candidate && most >= min_frames && fewest / 2 < small) {
-      for (size_t u = 0; u < unknown; ++u) {
-        const size_t fi = unknown_frames[u];
+  // The points [first, end): their flags, and how many are candidates. Each
+  // point's flag depends on that point only, so ranges may run in any order.
+  const auto judge_points = [&](size_t first, size_t end) {
+    Hints hints;
+    hints.fill(-1);
+    size_t count = 0;
+    for (size_t k = first; k < end; ++k) {
+      out_flags[k] = 0;
+      // The frames that may give a small value (all without the pruning).
+      const uint32_t possible = prune ? scratch[k] & voting : voting;
+      if (possible == 0) continue;  // no frame can give a small value
+      const Eigen::Vector3f& normal = reference.normals[k];
+      if (normal.squaredNorm() < 0.5f) continue;  // no normal: cannot be judged
+      const Eigen::Vector3f& p = reference.positions_m[k];
+      size_t small = 0, large = 0, unknown = 0;
+      std::array<uint8_t, align::kMaxAlignFrames> unknown_frames{};
+      const auto judge = [&](size_t fi) {
         const Eigen::Vector3f moved = motions.moved(fi, p);
         const Eigen::Vector3f moved_normal = motions.rotation[fi] * normal;
-        // Nothing lies within tau: any value is large.
-        if (vote(fi, moved, moved_normal, search, true) != Vote::kNone) ++large;
+        if (moved.normalized().dot(moved_normal) > static_cast<float>(settings.grazing_dot)) return;
+        if (!in_view(visibility, fi, moved, tau)) return;
+        switch (vote(hints, fi, moved, moved_normal, short_radius, short_is_full)) {
+          case Vote::kSmall: ++small; break;
+          case Vote::kLarge: ++large; break;
+          case Vote::kUnknown: unknown_frames[unknown++] = static_cast<uint8_t>(fi); break;
+          case Vote::kNone: break;
+        }
+      };
+      for (int f = 1; f < frame_count; ++f) {
+        if ((possible >> f) & 1u) judge(static_cast<size_t>(f));
       }
-      candidate = candidate_with(small + large, small);
+      if (small == 0) continue;  // the median cannot be below tau^2
+      // The other voting frames add no small value, only large ones or none:
+      // once every count they can lead to gives the same answer, they need no
+      // search.
+      uint32_t rest = voting & ~possible;
+      size_t rest_count = 0;
+      for (uint32_t r = rest; r != 0; r &= r - 1) ++rest_count;
+      int decided = -1;  // -1: not yet, else the answer
+      for (int f = 1; f < frame_count && rest != 0; ++f) {
+        if (((rest >> f) & 1u) == 0) continue;
+        const size_t fewest = small + large;
+        if (!(fewest / 2 < small)) {
+          decided = 0;
+          break;
+        }
+        if (candidate_with(fewest, small) && candidate_with(fewest + unknown + rest_count, small)) {
+          decided = 1;
+          break;
+        }
+        judge(static_cast<size_t>(f));
+        rest &= ~(1u << f);
+        --rest_count;
+      }
+      // The unknown frames add between 0 and `unknown` values, all large. The
+      // counts that make a candidate form the range [min_frames, 2 small - 1]:
+      // the far search is needed only when that range holds some but not all of
+      // the possible counts.
+      const size_t fewest = small + large, most = fewest + unknown;
+      bool candidate = decided >= 0 ? decided == 1 : candidate_with(fewest, small) && candidate_with(most, small);
+      if (decided < 0 && !candidate && most >= min_frames && fewest / 2 < small) {
+        for (size_t u = 0; u < unknown; ++u) {
+          const size_t fi = unknown_frames[u];
+          const Eigen::Vector3f moved = motions.moved(fi, p);
+          const Eigen::Vector3f moved_normal = motions.rotation[fi] * normal;
+          // Nothing lies within tau: any value is large.
+          if (vote(hints, fi, moved, moved_normal, search, true) != Vote::kNone) ++large;
+        }
+        candidate = candidate_with(small + large, small);
+      }
+      if (candidate) {
+        out_flags[k] = 1;
+        ++count;
+      }
     }
-    if (candidate) {
-      out_flags[k] = 1;
-      ++count;
-    }
-  }
+    return count;
+  };
+
+  // With a parallel-for: equal ranges of points as tasks (the flags are the
+  // same; the counts add up in any order).
+  const size_t worth = reference.count / kMinPointsPerTask;  // tasks worth making
+  const auto tasks = static_cast<uint32_t>(std::max<size_t>(1, std::min<size_t>(parallel.tasks(), worth)));
+  if (tasks <= 1) return judge_points(0, reference.count);
+  std::array<size_t, ARTSEG_MAX_TASKS> counts{};
+  auto task = [&](uint32_t t) {
+    counts[t] = judge_points(reference.count * t / tasks, reference.count * (t + 1) / tasks);
+  };
+  parallel.for_each(tasks, task);
+  size_t count = 0;
+  for (uint32_t t = 0; t < tasks; ++t) count += counts[t];
   return count;
 }
 

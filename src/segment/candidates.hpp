@@ -8,6 +8,7 @@
 #include "align/joint_estimate.hpp"
 #include "cloud/frame_cloud.hpp"
 #include "segment/visibility.hpp"
+#include "util/parallel_for.hpp"
 #include "util/span.hpp"
 
 namespace artseg::segment {
@@ -32,9 +33,14 @@ struct CandidateSettings {
 // out_flags: one byte per reference point (1 = candidate). Returns the count.
 // scratch (optional, one entry per reference point, overwritten): with it the
 // same flags are found faster, by skipping the points that no frame's dynamic
-// points come near.
+// points come near. With a parallel-for, ranges of the reference points are
+// judged as tasks: the same flags (each depends on its point only).
 size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align::JointEstimate& estimate,
                        const CandidateSettings& settings, double min_motion, Span<uint8_t> out_flags,
-                       const Visibility& visibility = Visibility{}, Span<uint32_t> scratch = Span<uint32_t>());
+                       const Visibility& visibility = Visibility{}, Span<uint32_t> scratch = Span<uint32_t>(),
+                       const ParallelFor& parallel = ParallelFor{});
+
+// Fewer reference points than this per task are not worth a task.
+inline constexpr size_t kMinPointsPerTask = 1024;
 
 }  // namespace artseg::segment

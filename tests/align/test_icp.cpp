@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <vector>
 
 #include "align/alignment_problem.hpp"
@@ -286,4 +288,74 @@ TEST_CASE("a looser LM cost tolerance ends the runs sooner and still recovers th
   CHECK(early.lm_iterations < full.lm_iterations);
   CHECK(angle_deg(b.joint.direction, door.truth.direction) < 0.5);
   for (size_t k = 1; k < states.size(); ++k) CHECK(b.states_m_or_rad[k] == Approx(states[k]).margin(0.01));
+}
+
+namespace {
+
+// A parallel-for on the calling thread that runs the tasks last to first (so
+// that a task writing outside its share, or a gathering that assumed the
+// serial order of writes, would show) and counts the tasks it was given.
+struct ReversedTasks {
+  uint32_t tasks_run = 0;
+  static void run(void* user, uint32_t count, artseg_task_fn task, void* context) {
+    static_cast<ReversedTasks*>(user)->tasks_run += count;
+    for (uint32_t i = count; i-- > 0;) task(context, i);
+  }
+};
+
+bool same_pair(const Correspondence& a, const Correspondence& b) {
+  const auto same = [](const auto& x, const auto& y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  return same(a.p_a_m, b.p_a_m) && same(a.q_b_m, b.q_b_m) && same(a.normal_b, b.normal_b) &&
+         same(a.weight, b.weight) && a.frame_a == b.frame_a && a.frame_b == b.frame_b && a.loss_group == b.loss_group;
+}
+
+}  // namespace
+
+TEST_CASE("association through a parallel-for: the serial pairs and truncation, bit for bit, any tasks and buffer") {
+  DoorRun run;  // the perturbed start: some queries find no pair within the gate
+  size_t total_queries_all = 0;
+  for (size_t k = 1; k < run.frames.views.size(); ++k) total_queries_all += run.frames.views[k].queries.size();
+  for (const bool all_pairs : {false, true}) {
+    for (const double gate : {0.05, 0.5}) {
+      bool serial_truncated = false;
+      const size_t serial = associate(run.views, run.start, all_pairs, gate, 0.2f, true, run.pairs, &serial_truncated);
+      REQUIRE(serial > 0);
+      REQUIRE_FALSE(serial_truncated);
+      const std::vector<Correspondence> expected(run.buffer.begin(), run.buffer.begin() + static_cast<std::ptrdiff_t>(serial));
+      // Buffers: room for every query, exactly the pairs, one short, a few, none.
+      for (const size_t capacity :
+           {run.buffer.size(), total_queries_all * 5, serial, serial - 1, size_t{7}, size_t{0}}) {
+        bool serial_cut = false;
+        std::vector<Correspondence> reference(std::max<size_t>(capacity, 1));
+        const size_t reference_count = associate(run.views, run.start, all_pairs, gate, 0.2f, true,
+                                                 Span<Correspondence>(reference.data(), capacity), &serial_cut);
+        for (const uint32_t tasks : {2u, 3u, 7u, 64u}) {
+          INFO("all pairs " << all_pairs << ", gate " << gate << " m, capacity " << capacity << ", tasks " << tasks);
+          ReversedTasks reversed;
+          artseg::ParallelFor parallel;
+          parallel.run = &ReversedTasks::run;
+          parallel.user = &reversed;
+          parallel.max_tasks = tasks;
+          std::vector<Correspondence> out(std::max<size_t>(capacity, 1));
+          bool cut = false;
+          const size_t count = associate(run.views, run.start, all_pairs, gate, 0.2f, true,
+                                         Span<Correspondence>(out.data(), capacity), &cut, nullptr, 0.0, 0.0, parallel);
+          CHECK(count == reference_count);
+          CHECK(cut == serial_cut);
+          size_t differing = 0;
+          for (size_t k = 0; k < std::min(count, reference_count); ++k) {
+            differing += same_pair(out[k], reference[k]) ? 0u : 1u;
+          }
+          CHECK(differing == 0);
+          if (capacity >= serial) {
+            CHECK(count == serial);
+            CHECK(std::equal(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(count), expected.begin(), same_pair));
+          }
+          // The search went through the parallel-for whenever the buffer was not empty.
+          CHECK((reversed.tasks_run > 0) == (capacity > 0));
+          CHECK(reversed.tasks_run <= tasks);
+        }
+      }
+    }
+  }
 }

@@ -290,6 +290,16 @@ double counter_clock(void* user) {
   return *t;
 }
 
+// A parallel-for on the calling thread, the tasks last to first; more tasks
+// than it allows breaks the header's contract.
+struct ReversedTasks {
+  uint32_t max_tasks = 1;
+  static void run(void* user, uint32_t count, artseg_task_fn task, void* context) {
+    require(count >= 1 && count <= static_cast<ReversedTasks*>(user)->max_tasks);
+    for (uint32_t i = count; i-- > 0;) task(context, i);
+  }
+};
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -367,6 +377,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto w = static_cast<size_t>(camera.width);
   const auto h = static_cast<size_t>(camera.height);
   double clock_s = 0.0;
+  ReversedTasks reversed;
   bool background = false;
   size_t pushed = 0;
   bool solved = false;
@@ -461,9 +472,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         else require(status == ARTSEG_OK);
         break;
       }
-      case 8:
-        require(artseg_set_clock(e, in.u8() % 2 == 0 ? &counter_clock : nullptr, &clock_s) == ARTSEG_OK);
+      case 8: {
+        // One byte: its lowest bit sets or clears the clock, the next two a
+        // parallel-for (none, or tasks run last to first, up to 2, 5 or 64).
+        const uint8_t v = in.u8();
+        require(artseg_set_clock(e, v % 2 == 0 ? &counter_clock : nullptr, &clock_s) == ARTSEG_OK);
+        const uint32_t choice = (v / 2u) % 4u;
+        reversed.max_tasks = choice == 1 ? 2u : choice == 2 ? 5u : 64u;
+        require(artseg_set_parallel_for(e, choice == 0 ? nullptr : &ReversedTasks::run, &reversed,
+                                        reversed.max_tasks) == ARTSEG_OK);
         break;
+      }
       default:
         break;
     }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <utility>
 #include <vector>
 
 #include "refine/refine.hpp"
@@ -277,4 +279,52 @@ TEST_CASE("without the hand term the refinement turns a front's direction to its
   const Vec3 held_at_estimate = refined(scene.tilted_start(30.0));
   CHECK(angle_deg(beyond, held_at_estimate) < 1e-9);
   CHECK(angle_deg(beyond, scene.truth.direction) > 10.0);
+}
+
+namespace {
+
+// A parallel-for on the calling thread: the tasks last to first, counted.
+struct ReversedTasks {
+  uint32_t tasks_run = 0;
+  static void run(void* user, uint32_t count, artseg_task_fn task, void* context) {
+    static_cast<ReversedTasks*>(user)->tasks_run += count;
+    for (uint32_t i = count; i-- > 0;) task(context, i);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("the refinement through a parallel-for gives bitwise its serial estimate") {
+  FlatDrawer drawer;
+  const auto refine = [&](const artseg::ParallelFor& parallel, size_t buffer_pairs) {
+    JointEstimate e = drawer.tilted_start(10.0);
+    RefineSettings settings;
+    settings.point_to_plane = true;
+    settings.parallel = parallel;
+    std::vector<artseg::align::Correspondence> buffer(buffer_pairs);
+    const artseg::align::IcpReport report =
+        refine_joint(Span<const artseg::cloud::FrameCloud* const>(drawer.views.data(), drawer.views.size()),
+                     Span<const uint8_t>(drawer.flags.data(), drawer.flags.size()),
+                     Span<const FrameHand>(drawer.hands.data(), drawer.hands.size()), settings, e,
+                     Span<artseg::align::Correspondence>(buffer.data(), buffer.size()));
+    return std::make_pair(e, report);
+  };
+  // 100,000 pairs hold every frame's bound; 3,000 do not (the serial loop, truncated).
+  for (const size_t buffer_pairs : {size_t{100000}, size_t{3000}}) {
+    const auto [serial, serial_report] = refine(artseg::ParallelFor{}, buffer_pairs);
+    CHECK(serial_report.pairs_truncated == (buffer_pairs == 3000));
+    for (const uint32_t tasks : {2u, 3u, 64u}) {
+      INFO("tasks " << tasks << ", buffer " << buffer_pairs);
+      ReversedTasks reversed;
+      const auto [e, report] = refine(artseg::ParallelFor{&ReversedTasks::run, &reversed, tasks}, buffer_pairs);
+      CHECK(std::memcmp(e.joint.direction.data(), serial.joint.direction.data(), 3 * sizeof(double)) == 0);
+      CHECK(std::memcmp(e.states_m_or_rad.data(), serial.states_m_or_rad.data(),
+                        e.states_m_or_rad.size() * sizeof(double)) == 0);
+      CHECK(report.pair_count == serial_report.pair_count);
+      CHECK(report.pairs_truncated == serial_report.pairs_truncated);
+      CHECK(report.lm_iterations == serial_report.lm_iterations);
+      // The search went through the parallel-for only where the bounds fit.
+      CHECK((reversed.tasks_run > 0) == (buffer_pairs == 100000));
+    }
+  }
 }

@@ -5,7 +5,7 @@ artseg_add_test(test_bad_inputs_api test_bad_inputs_api.cpp)
 # Two estimators on two threads (also built alone by the `tsan` preset).
 artseg_add_test(test_threads test_threads.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(test_threads PRIVATE Threads::Threads)
+target_link_libraries(test_threads PRIVATE Threads::Threads artseg_thread_pool)
 
 # Its own executable: it replaces the global operator new to measure the heap.
 # Label "soak": 10,000 frames in the dev tree; the sanitize tree (where every

@@ -1,10 +1,14 @@
 // The threading rules of include/artseg/artseg.h: distinct estimators used
 // from different threads at once give bitwise the results each gives alone,
-// and the functions without an estimator are reentrant. Built with
+// the functions without an estimator are reentrant, and an estimator whose
+// search runs through a parallel-for (the port's thread pool) gives bitwise
+// its serial results. Built with
 // ThreadSanitizer in the `tsan` tree (scripts/test.sh step tsan), where any
 // data race between the two is reported and fails the test.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <thread>
 #include <utility>
@@ -12,6 +16,7 @@
 
 #include "artseg/artseg.h"
 #include "support/mini_scene.hpp"
+#include "threads/thread_pool.hpp"
 
 namespace {
 
@@ -77,10 +82,21 @@ std::vector<unsigned char> bytes_of(const artseg_track_fit_t& f) {
 
 // One whole run; no Catch2 macros here (they are not thread-safe): failures
 // come back in the outcome.
-Outcome run(const Inputs& in) {
+// A parallel-for to set on the estimator (run NULL: none).
+struct Parallel {
+  artseg_parallel_for_fn run = nullptr;
+  void* user = nullptr;
+  uint32_t max_tasks = 1;
+};
+
+Outcome run(const Inputs& in, const Parallel& parallel = Parallel{}) {
   Outcome out;
   artseg_estimator* e = nullptr;
   if (artseg_create(nullptr, &in.camera, nullptr, 0, &e) != ARTSEG_OK) return out;
+  if (artseg_set_parallel_for(e, parallel.run, parallel.user, parallel.max_tasks) != ARTSEG_OK) {
+    artseg_destroy(e);
+    return out;
+  }
   const size_t w = in.camera.width;
   artseg_status status = artseg_set_background(e, in.background.data(), w);
   for (size_t k = 0; k < in.depth.size() && status == ARTSEG_OK; ++k) {
@@ -121,6 +137,20 @@ std::pair<Outcome, Outcome> run_together(const Inputs& first, const Inputs& seco
   tb.join();
   return out;
 }
+
+// A parallel-for on the calling thread that runs the tasks last to first
+// and counts the calls and the tasks (more than max_tasks would be an error).
+struct ReversedTasks {
+  uint32_t max_tasks = 1;
+  int calls = 0;
+  bool too_many = false;
+  static void run(void* user, uint32_t count, artseg_task_fn task, void* context) {
+    auto* self = static_cast<ReversedTasks*>(user);
+    ++self->calls;
+    self->too_many = self->too_many || count > self->max_tasks;
+    for (uint32_t i = count; i-- > 0;) task(context, i);
+  }
+};
 
 void check_same(const Outcome& alone, const Outcome& together) {
   CHECK(together.status == alone.status);
@@ -172,4 +202,88 @@ TEST_CASE("two estimators on two threads at once: bitwise the results of one at 
     CHECK(bytes_of(result) == door_alone.result_bytes);
     artseg_destroy(e);
   }
+}
+
+TEST_CASE("an estimator searching through a parallel-for: bitwise its serial results, for any task count") {
+  const Inputs door(artseg::test::cabinet_door(), 0.9);
+  const Inputs drawer(artseg::test::flush_drawer(), 0.25);
+  for (const Inputs* in : {&door, &drawer}) {
+    const Outcome serial = run(*in);
+    REQUIRE(serial.status == ARTSEG_OK);
+    {
+      INFO("the port's thread pool, 2 and 3 threads");
+      for (uint32_t threads : {2u, 3u}) {
+        artseg::threads::ThreadPool pool(threads);
+        REQUIRE(pool.threads() == threads);
+        check_same(serial, run(*in, Parallel{&artseg::threads::ThreadPool::parallel_for, &pool, pool.threads()}));
+      }
+    }
+    {
+      INFO("tasks run last to first, up to 2, 5 and 64 of them");
+      for (uint32_t tasks : {2u, 5u, 64u}) {
+        ReversedTasks reversed;
+        reversed.max_tasks = tasks;
+        check_same(serial, run(*in, Parallel{&ReversedTasks::run, &reversed, tasks}));
+        CHECK(reversed.calls > 0);  // the search did go through it
+        CHECK_FALSE(reversed.too_many);
+      }
+    }
+    {
+      INFO("two estimators sharing one pool from two threads");
+      artseg::threads::ThreadPool pool(2);
+      const Parallel shared{&artseg::threads::ThreadPool::parallel_for, &pool, pool.threads()};
+      Outcome a, b;
+      std::thread ta([&] { a = run(*in, shared); });
+      std::thread tb([&] { b = run(*in, shared); });
+      ta.join();
+      tb.join();
+      check_same(serial, a);
+      check_same(serial, b);
+    }
+  }
+}
+
+TEST_CASE("artseg_set_parallel_for refuses a NULL estimator and a task count outside [1, ARTSEG_MAX_TASKS]") {
+  const Inputs door(artseg::test::cabinet_door(), 0.9);
+  ReversedTasks reversed;
+  CHECK(artseg_set_parallel_for(nullptr, &ReversedTasks::run, &reversed, 2) == ARTSEG_ERR_NULL_ARGUMENT);
+  artseg_estimator* e = nullptr;
+  REQUIRE(artseg_create(nullptr, &door.camera, nullptr, 0, &e) == ARTSEG_OK);
+  CHECK(artseg_set_parallel_for(e, &ReversedTasks::run, &reversed, 0) == ARTSEG_ERR_INVALID_ARGUMENT);
+  CHECK(artseg_set_parallel_for(e, &ReversedTasks::run, &reversed, ARTSEG_MAX_TASKS + 1) ==
+        ARTSEG_ERR_INVALID_ARGUMENT);
+  CHECK(artseg_set_parallel_for(e, &ReversedTasks::run, &reversed, ARTSEG_MAX_TASKS) == ARTSEG_OK);
+  CHECK(artseg_set_parallel_for(e, nullptr, nullptr, 1) == ARTSEG_OK);  // back to serial
+  artseg_destroy(e);
+}
+
+TEST_CASE("the thread pool runs every task once, and a pool of 1 runs them on the caller") {
+  struct Counts {
+    std::vector<int> hits;
+    std::thread::id caller;
+    bool elsewhere = false;
+  };
+  const auto count_task = [](void* context, uint32_t index) {
+    auto* c = static_cast<Counts*>(context);
+    ++c->hits[index];  // each index once: no two tasks touch the same element
+  };
+  for (uint32_t threads : {1u, 2u, 4u}) {
+    artseg::threads::ThreadPool pool(threads);
+    for (uint32_t count : {0u, 1u, 3u, 64u, 1000u}) {
+      Counts c;
+      c.hits.assign(count, 0);
+      artseg::threads::ThreadPool::parallel_for(&pool, count, count_task, &c);
+      CHECK(std::count(c.hits.begin(), c.hits.end(), 1) == static_cast<std::ptrdiff_t>(count));
+    }
+  }
+  artseg::threads::ThreadPool single(1);
+  CHECK(single.threads() == 1);
+  Counts c;
+  c.caller = std::this_thread::get_id();
+  c.hits.assign(8, 0);
+  single.run(8, [](void* context, uint32_t) {
+    auto* counts = static_cast<Counts*>(context);
+    counts->elsewhere = counts->elsewhere || std::this_thread::get_id() != counts->caller;
+  }, &c);
+  CHECK_FALSE(c.elsewhere);
 }

@@ -1,6 +1,7 @@
 // find_candidates with its scratch (the pruning by moved-back dynamic points)
 // against the unpruned code it replaced (reference_candidates.hpp): the same
-// flags and count on random scenes, estimates, settings and visibility.
+// flags and count on random scenes, estimates, settings and visibility; and
+// through a parallel-for, the same again.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -141,11 +142,20 @@ struct Images {
   Visibility visibility() const { return Visibility{&camera, Span<const FrameImage>(images.data(), images.size())}; }
 };
 
+// A parallel-for on the calling thread: the tasks last to first, counted.
+struct ReversedTasks {
+  uint32_t tasks_run = 0;
+  static void run(void* user, uint32_t count, artseg_task_fn task, void* context) {
+    static_cast<ReversedTasks*>(user)->tasks_run += count;
+    for (uint32_t i = count; i-- > 0;) task(context, i);
+  }
+};
+
 }  // namespace
 
 TEST_CASE("candidates: the pruned search marks exactly what the unpruned search marked") {
   std::mt19937_64 rng(20261214);
-  size_t trials = 0, marked = 0, skipped = 0, disagreements = 0;
+  size_t trials = 0, marked = 0, skipped = 0, disagreements = 0, parallel_runs = 0;
   for (int trial = 0; trial < 24; ++trial) {
     const std::vector<ScenePoint> scene = random_scene(rng);
     const bool revolute = trial % 2 == 1;
@@ -190,6 +200,18 @@ TEST_CASE("candidates: the pruned search marks exactly what the unpruned search 
                                          visibility, Span<uint32_t>(scratch.data(), n));
     CHECK(count == expected_count);
     for (size_t k = 0; k < n; ++k) disagreements += flags[k] != expected[k] ? 1u : 0u;
+    // Through a parallel-for (tasks last to first, up to 2 .. 5 or 64): the same flags and count.
+    ReversedTasks reversed;
+    const uint32_t tasks = trial % 6 == 5 ? 64u : 2u + static_cast<uint32_t>(trial % 4);
+    const artseg::ParallelFor parallel{&ReversedTasks::run, &reversed, tasks};
+    std::vector<uint8_t> parallel_flags(n, 7);
+    std::vector<uint32_t> parallel_scratch(n, 0xdeadbeefu);
+    const size_t parallel_count =
+        find_candidates(clouds, estimate, settings, 0.01, Span<uint8_t>(parallel_flags.data(), n), visibility,
+                        Span<uint32_t>(parallel_scratch.data(), n), parallel);
+    CHECK(parallel_count == count);
+    CHECK(parallel_flags == flags);
+    parallel_runs += reversed.tasks_run > 1 ? 1u : 0u;
     const bool pruned = !(settings.search_radius_m < settings.tau_m) && settings.normal_penalty_m2 >= 0.0;
     if (pruned) {
       for (size_t k = 0; k < n; ++k) {
@@ -205,6 +227,7 @@ TEST_CASE("candidates: the pruned search marks exactly what the unpruned search 
   CHECK(disagreements == 0);
   CHECK(marked > 1000);   // the comparison saw many candidates ...
   CHECK(skipped > 10000);  // ... and many points the fast path skipped
+  CHECK(parallel_runs >= 12);  // the parallel-for split most references into tasks
 }
 
 TEST_CASE("candidates: scratch too short for the reference means the unpruned search") {
