@@ -57,7 +57,11 @@ bool pair_job(const PairInputs& in, const PairJob& job, Span<Correspondence> out
   const AlignFrame& from = in.frames[static_cast<size_t>(job.a)];
   const AlignFrame& to = in.frames[static_cast<size_t>(job.b)];
   const int a = job.a, b = job.b;
-  const bool test_mixed = in.edge_jump_m > 0.0f && from.screened_jump_m != in.edge_jump_m;
+  // Read in the loop: copied here, so that the pairs written do not make the
+  // compiler read them again.
+  const float gate_m = in.gate_m, hand_c_m = in.hand_c_m, margin_m = in.margin_m, edge_jump_m = in.edge_jump_m;
+  const bool point_to_plane = in.point_to_plane;
+  const bool test_mixed = edge_jump_m > 0.0f && from.screened_jump_m != edge_jump_m;
   const geometry::RigidMotion motion = in.estimate->motion_b_from_a(a, b);
   const Eigen::Matrix3f rotation = motion.rotation.cast<float>();
   const Eigen::Vector3f translation = motion.translation.cast<float>();
@@ -71,10 +75,10 @@ bool pair_job(const PairInputs& in, const PairJob& job, Span<Correspondence> out
   for (size_t slot = 0; slot < from.queries.size(); ++slot) {
     const uint32_t index = from.queries[slot];
     const Eigen::Vector3f& p = from.cloud->positions_m[index];
-    if (test_mixed && mixed_depth_pixel(from.camera, from.depth, p, in.edge_jump_m)) continue;
-    if (check && hidden_in(to, seen_rotation * p + seen_translation, in.margin_m)) continue;
+    if (test_mixed && mixed_depth_pixel(from.camera, from.depth, p, edge_jump_m)) continue;
+    if (check && hidden_in(to, seen_rotation * p + seen_translation, margin_m)) continue;
     const Eigen::Vector3f moved = rotation * p + translation;
-    const cloud::Neighbor nn = to.cloud->tree.nearest(moved, in.gate_m, hint);
+    const cloud::Neighbor nn = to.cloud->tree.nearest(moved, gate_m, hint);
     if (!nn.found()) continue;
     hint = nn.index;
     if (count == out.size()) return false;
@@ -82,9 +86,9 @@ bool pair_job(const PairInputs& in, const PairJob& job, Span<Correspondence> out
     Correspondence& c = out[count++];
     c.p_a_m = p;
     c.q_b_m = q;
-    c.normal_b = in.point_to_plane ? to.cloud->normals[static_cast<size_t>(nn.index)] : Eigen::Vector3f::Zero();
-    c.weight = hand_distance_weight(p, from.hand_detected, from.hand_m, in.hand_c_m) *
-               hand_distance_weight(q, to.hand_detected, to.hand_m, in.hand_c_m);
+    c.normal_b = point_to_plane ? to.cloud->normals[static_cast<size_t>(nn.index)] : Eigen::Vector3f::Zero();
+    c.weight = hand_distance_weight(p, from.hand_detected, from.hand_m, hand_c_m) *
+               hand_distance_weight(q, to.hand_detected, to.hand_m, hand_c_m);
     c.frame_a = static_cast<uint8_t>(a);
     c.frame_b = static_cast<uint8_t>(b);
     c.loss_group = 0;

@@ -58,34 +58,40 @@ size_t geometric_pairs(Span<const cloud::FrameCloud* const> frames, Span<const u
   const auto gate = static_cast<float>(gate_m);
   const auto facing_dot = static_cast<float>(settings.facing_dot);
   const auto occlusion = static_cast<float>(settings.occlusion_m);
-  // Frame f's pairs into sink: false when it filled up.
+  const bool point_to_plane = settings.point_to_plane;
+  // Frame f's pairs into sink: false when it filled up. (What the loop reads
+  // is copied in first: through the closure the compiler reloaded it after
+  // every pair written, +4 % instructions in the refinement.)
   const auto frame_pairs = [&](size_t f, PairSink& sink) {
+    const Span<const uint8_t> flags = part_flags;
+    const float gate_m_f = gate, facing = facing_dot, occlusion_m_f = occlusion, w = weight;
+    const bool p2p = point_to_plane;
+    const cloud::FrameCloud& target = *frames[f];
     const bool frame_checked = checked && f < views.images.size();
     const geometry::RigidMotion motion = estimate.motion_b_from_a(0, static_cast<int>(f));
     const Eigen::Matrix3f rotation = motion.rotation.cast<float>();
     const Eigen::Vector3f translation = motion.translation.cast<float>();
     for (size_t k = 0; k < reference.count; ++k) {
-      if (part_flags[k] == 0) continue;
+      if (flags[k] == 0) continue;
       const Eigen::Vector3f& p = reference.positions_m[k];
       const Eigen::Vector3f moved = rotation * p + translation;
       if (frame_checked) {
         const Eigen::Vector3f moved_normal = rotation * reference.normals[k];
         // Turned away (or no normal): its counterpart is not in this frame.
-        if (moved.normalized().dot(moved_normal) > facing_dot) continue;
+        if (moved.normalized().dot(moved_normal) > facing) continue;
         Eigen::Vector3f measured;
         if (!measured_at(views, f, moved, measured)) continue;
-        const bool hidden = measured.z() < moved.z() - occlusion;  // behind something nearer
-        if (std::abs(moved_normal.dot(moved - measured)) <= gate &&
-            !sink.add(p, measured, settings.point_to_plane ? moved_normal : Eigen::Vector3f::Zero(), weight, f)) {
+        const bool hidden = measured.z() < moved.z() - occlusion_m_f;  // behind something nearer
+        if (std::abs(moved_normal.dot(moved - measured)) <= gate_m_f &&
+            !sink.add(p, measured, p2p ? moved_normal : Eigen::Vector3f::Zero(), w, f)) {
           return false;
         }
         if (hidden) continue;
       }
-      const cloud::Neighbor nn = frames[f]->tree.nearest(moved, gate);
+      const cloud::Neighbor nn = target.tree.nearest(moved, gate_m_f);
       if (!nn.found()) continue;
       const auto index = static_cast<size_t>(nn.index);
-      if (!sink.add(p, frames[f]->positions_m[index],
-                    settings.point_to_plane ? frames[f]->normals[index] : Eigen::Vector3f::Zero(), weight, f)) {
+      if (!sink.add(p, target.positions_m[index], p2p ? target.normals[index] : Eigen::Vector3f::Zero(), w, f)) {
         return false;
       }
     }
