@@ -37,7 +37,8 @@ std::vector<unsigned char> result_bytes(const artseg_result_t& r) {
 ThreadFigures measure_threads(const LoadedWorkload& workload, const MeasureOptions& options) {
   ThreadFigures fig;
   fig.threads = options.threads;
-  std::vector<double> estimate_1, estimate_n, alignment_1, alignment_n;
+  std::vector<double> estimate_1, estimate_n, alignment_1, alignment_n, segmentation_1, segmentation_n,
+      refinement_1, refinement_n;
   CoreRunOptions one;
   one.wall_clock = true;
   one.masks = false;
@@ -50,12 +51,20 @@ ThreadFigures measure_threads(const LoadedWorkload& workload, const MeasureOptio
     estimate_n.push_back(b.estimate_ms);
     alignment_1.push_back(a.result.timing.alignment_ms);
     alignment_n.push_back(b.result.timing.alignment_ms);
+    segmentation_1.push_back(a.result.timing.segmentation_ms);
+    segmentation_n.push_back(b.result.timing.segmentation_ms);
+    refinement_1.push_back(a.result.timing.refinement_ms);
+    refinement_n.push_back(b.result.timing.refinement_ms);
     fig.identical = fig.identical && a.status == b.status && result_bytes(a.result) == result_bytes(b.result);
   }
   fig.estimate_1 = summarize(estimate_1);
   fig.estimate_n = summarize(estimate_n);
   fig.alignment_1 = summarize(alignment_1);
   fig.alignment_n = summarize(alignment_n);
+  fig.segmentation_1 = summarize(segmentation_1);
+  fig.segmentation_n = summarize(segmentation_n);
+  fig.refinement_1 = summarize(refinement_1);
+  fig.refinement_n = summarize(refinement_n);
   if (fig.estimate_n.median > 0.0) fig.speedup_estimate = fig.estimate_1.median / fig.estimate_n.median;
   if (fig.alignment_n.median > 0.0) fig.speedup_alignment = fig.alignment_1.median / fig.alignment_n.median;
   return fig;

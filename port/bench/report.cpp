@@ -83,6 +83,8 @@ std::string format_table(const std::vector<WorkloadFigures>& figures, int repeti
                   t.threads, spread(t.estimate_1).c_str(), spread(t.estimate_n).c_str(), t.speedup_estimate,
                   spread(t.alignment_1).c_str(), spread(t.alignment_n).c_str(), t.speedup_alignment,
                   t.identical ? "identical" : "DIFFERENT");
+      out += line("    segmentation %.2f / %.2f, refinement %.2f / %.2f (medians)", t.segmentation_1.median,
+                  t.segmentation_n.median, t.refinement_1.median, t.refinement_n.median);
     }
     out += line("  memory_required %.1f MB; allocations: push_frame %llu (all pushes), estimate %llu",
                 static_cast<double>(f.memory_required) / kMb, static_cast<unsigned long long>(f.push_allocations),
@@ -154,6 +156,10 @@ nlohmann::json figures_json(const std::vector<WorkloadFigures>& figures, const s
                       {"estimate_wall_ms_n", summary_json(t.estimate_n)},
                       {"alignment_wall_ms_1", summary_json(t.alignment_1)},
                       {"alignment_wall_ms_n", summary_json(t.alignment_n)},
+                      {"segmentation_wall_ms_1", summary_json(t.segmentation_1)},
+                      {"segmentation_wall_ms_n", summary_json(t.segmentation_n)},
+                      {"refinement_wall_ms_1", summary_json(t.refinement_1)},
+                      {"refinement_wall_ms_n", summary_json(t.refinement_n)},
                       {"speedup_estimate", t.speedup_estimate},
                       {"speedup_alignment", t.speedup_alignment},
                       {"identical", t.identical}};

@@ -105,7 +105,7 @@ size_t geometric_pairs(Span<const cloud::FrameCloud* const> frames, Span<const u
     }
     return sink.count;
   };
-  // With a parallel-for: runs of frames as tasks, each frame into its own
+  // With a parallel-for: the frames dealt out to tasks, each frame into its own
   // share of out (at most two pairs per segmented point: its bound, when out
   // holds every frame's), then moved together in frame order: the serial
   // pairs. Without room for the bounds the serial loop runs.
@@ -121,8 +121,10 @@ size_t geometric_pairs(Span<const cloud::FrameCloud* const> frames, Span<const u
   const auto tasks = static_cast<uint32_t>(std::min<size_t>(settings.parallel.tasks(), jobs));
   if (!listed || tasks <= 1 || per_frame * jobs > out.size()) return serial();
   std::array<size_t, align::kMaxAlignFrames> counts{};
+  // Task t takes frames t, t + tasks, ...: a frame's cost follows its state
+  // (how much of the part faces the camera), which grows along the stream.
   auto task = [&](uint32_t t) {
-    for (size_t j = jobs * t / tasks; j < jobs * (t + 1) / tasks; ++j) {
+    for (size_t j = t; j < jobs; j += tasks) {
       bool cut = false;
       PairSink sink{Span<align::Correspondence>(out.data() + per_frame * j, per_frame), 0, &cut};
       frame_pairs(frame_of[j], sink);  // a share holds its bound: never full

@@ -211,14 +211,17 @@ size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align:
     return count;
   };
 
-  // With a parallel-for: equal ranges of points as tasks (the flags are the
-  // same; the counts add up in any order).
+  // With a parallel-for: blocks of points dealt out to tasks in turn (the part's
+  // points, the costly ones, lie together; the flags are the same whoever
+  // judges them, and the counts add up in any order).
   const size_t worth = reference.count / kMinPointsPerTask;  // tasks worth making
   const auto tasks = static_cast<uint32_t>(std::max<size_t>(1, std::min<size_t>(parallel.tasks(), worth)));
   if (tasks <= 1) return judge_points(0, reference.count);
   std::array<size_t, ARTSEG_MAX_TASKS> counts{};
   auto task = [&](uint32_t t) {
-    counts[t] = judge_points(reference.count * t / tasks, reference.count * (t + 1) / tasks);
+    for (size_t first = kPointsPerBlock * t; first < reference.count; first += kPointsPerBlock * tasks) {
+      counts[t] += judge_points(first, std::min(reference.count, first + kPointsPerBlock));
+    }
   };
   parallel.for_each(tasks, task);
   size_t count = 0;

@@ -40,7 +40,9 @@ size_t find_candidates(Span<const cloud::FrameCloud* const> frames, const align:
                        const Visibility& visibility = Visibility{}, Span<uint32_t> scratch = Span<uint32_t>(),
                        const ParallelFor& parallel = ParallelFor{});
 
-// Fewer reference points than this per task are not worth a task.
+// Fewer reference points than this per task are not worth a task; a task
+// judges blocks of kPointsPerBlock points, every tasks-th one.
 inline constexpr size_t kMinPointsPerTask = 1024;
+inline constexpr size_t kPointsPerBlock = 256;
 
 }  // namespace artseg::segment
