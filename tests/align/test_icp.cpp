@@ -10,6 +10,7 @@
 #include "align/icp.hpp"
 #include "support/cloud_builder.hpp"
 #include "support/random.hpp"
+#include "support/reversed_tasks.hpp"
 
 using artseg::Span;
 using artseg::Vec3;
@@ -292,16 +293,7 @@ TEST_CASE("a looser LM cost tolerance ends the runs sooner and still recovers th
 
 namespace {
 
-// A parallel-for on the calling thread that runs the tasks last to first (so
-// that a task writing outside its share, or a gathering that assumed the
-// serial order of writes, would show) and counts the tasks it was given.
-struct ReversedTasks {
-  uint32_t tasks_run = 0;
-  static void run(void* user, uint32_t count, artseg_task_fn task, void* context) {
-    static_cast<ReversedTasks*>(user)->tasks_run += count;
-    for (uint32_t i = count; i-- > 0;) task(context, i);
-  }
-};
+using artseg::test::ReversedTasks;
 
 bool same_pair(const Correspondence& a, const Correspondence& b) {
   const auto same = [](const auto& x, const auto& y) { return std::memcmp(&x, &y, sizeof x) == 0; };

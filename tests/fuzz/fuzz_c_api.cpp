@@ -29,6 +29,7 @@
 
 #include "artseg/artseg.h"
 #include "support/mini_scene.hpp"
+#include "support/reversed_tasks.hpp"
 
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
@@ -290,16 +291,6 @@ double counter_clock(void* user) {
   return *t;
 }
 
-// A parallel-for on the calling thread, the tasks last to first; more tasks
-// than it allows breaks the header's contract.
-struct ReversedTasks {
-  uint32_t max_tasks = 1;
-  static void run(void* user, uint32_t count, artseg_task_fn task, void* context) {
-    require(count >= 1 && count <= static_cast<ReversedTasks*>(user)->max_tasks);
-    for (uint32_t i = count; i-- > 0;) task(context, i);
-  }
-};
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -377,7 +368,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto w = static_cast<size_t>(camera.width);
   const auto h = static_cast<size_t>(camera.height);
   double clock_s = 0.0;
-  ReversedTasks reversed;
+  artseg::test::ReversedTasks reversed;  // the header's contract: checked at the end
   bool background = false;
   size_t pushed = 0;
   bool solved = false;
@@ -479,7 +470,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         require(artseg_set_clock(e, v % 2 == 0 ? &counter_clock : nullptr, &clock_s) == ARTSEG_OK);
         const uint32_t choice = (v / 2u) % 4u;
         reversed.max_tasks = choice == 1 ? 2u : choice == 2 ? 5u : 64u;
-        require(artseg_set_parallel_for(e, choice == 0 ? nullptr : &ReversedTasks::run, &reversed,
+        require(artseg_set_parallel_for(e, choice == 0 ? nullptr : &artseg::test::ReversedTasks::run, &reversed,
                                         reversed.max_tasks) == ARTSEG_OK);
         break;
       }
@@ -488,6 +479,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
   }
   artseg_destroy(e);
+  require(!reversed.too_many);
   buffer.give_back();
   return 0;
 }

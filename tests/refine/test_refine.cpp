@@ -8,6 +8,7 @@
 
 #include "refine/refine.hpp"
 #include "support/cloud_builder.hpp"
+#include "support/reversed_tasks.hpp"
 
 using artseg::Span;
 using artseg::Vec3;
@@ -281,18 +282,7 @@ TEST_CASE("without the hand term the refinement turns a front's direction to its
   CHECK(angle_deg(beyond, scene.truth.direction) > 10.0);
 }
 
-namespace {
-
-// A parallel-for on the calling thread: the tasks last to first, counted.
-struct ReversedTasks {
-  uint32_t tasks_run = 0;
-  static void run(void* user, uint32_t count, artseg_task_fn task, void* context) {
-    static_cast<ReversedTasks*>(user)->tasks_run += count;
-    for (uint32_t i = count; i-- > 0;) task(context, i);
-  }
-};
-
-}  // namespace
+using artseg::test::ReversedTasks;
 
 TEST_CASE("the refinement through a parallel-for gives bitwise its serial estimate") {
   FlatDrawer drawer;

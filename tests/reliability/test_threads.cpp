@@ -16,6 +16,7 @@
 
 #include "artseg/artseg.h"
 #include "support/mini_scene.hpp"
+#include "support/reversed_tasks.hpp"
 #include "threads/thread_pool.hpp"
 
 namespace {
@@ -138,19 +139,7 @@ std::pair<Outcome, Outcome> run_together(const Inputs& first, const Inputs& seco
   return out;
 }
 
-// A parallel-for on the calling thread that runs the tasks last to first
-// and counts the calls and the tasks (more than max_tasks would be an error).
-struct ReversedTasks {
-  uint32_t max_tasks = 1;
-  int calls = 0;
-  bool too_many = false;
-  static void run(void* user, uint32_t count, artseg_task_fn task, void* context) {
-    auto* self = static_cast<ReversedTasks*>(user);
-    ++self->calls;
-    self->too_many = self->too_many || count > self->max_tasks;
-    for (uint32_t i = count; i-- > 0;) task(context, i);
-  }
-};
+using artseg::test::ReversedTasks;
 
 void check_same(const Outcome& alone, const Outcome& together) {
   CHECK(together.status == alone.status);

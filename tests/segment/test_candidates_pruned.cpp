@@ -13,6 +13,7 @@
 #include "segment/candidates.hpp"
 #include "support/cloud_builder.hpp"
 #include "support/random.hpp"
+#include "support/reversed_tasks.hpp"
 
 using artseg::Span;
 using artseg::Vec3;
@@ -20,6 +21,7 @@ using artseg::align::JointEstimate;
 using artseg::cloud::FrameCloud;
 using artseg::cloud::Vec3f;
 using artseg::geometry::Joint;
+using artseg::test::ReversedTasks;
 using namespace artseg::segment;
 
 namespace {
@@ -140,15 +142,6 @@ struct Images {
     }
   }
   Visibility visibility() const { return Visibility{&camera, Span<const FrameImage>(images.data(), images.size())}; }
-};
-
-// A parallel-for on the calling thread: the tasks last to first, counted.
-struct ReversedTasks {
-  uint32_t tasks_run = 0;
-  static void run(void* user, uint32_t count, artseg_task_fn task, void* context) {
-    static_cast<ReversedTasks*>(user)->tasks_run += count;
-    for (uint32_t i = count; i-- > 0;) task(context, i);
-  }
 };
 
 }  // namespace
