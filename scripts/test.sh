@@ -45,6 +45,8 @@ BUILD_ONLY=(armhf)
 JOBS="$(nproc)"
 LOG_DIR="$ROOT/build/logs"
 mkdir -p "$LOG_DIR"
+# This run's logs only (the failure notes read them).
+rm -f "$LOG_DIR"/*.log "$LOG_DIR"/*.log.build
 
 # Sanitizer run-time options: stop at the first error, report leaks.
 SANITIZER_ENV=(
@@ -70,7 +72,7 @@ build_errors() {
     -e 'undefined reference' -e '^FAILED:' "$1" || true
 }
 # Free space (MB) on the build trees' file system, and the least seen so far.
-free_mb() { df -Pm "$ROOT/build" | awk 'NR == 2 { print $4 }'; }
+free_mb() { { df -Pm "$ROOT/build" 2>/dev/null || true; } | awk 'NR == 2 { print $4 } END { if (NR < 2) print 0 }'; }
 FREE_START_MB="$(free_mb)"; FREE_MIN_MB="$FREE_START_MB"
 note_free() { local f; f="$(free_mb)"; (( f < FREE_MIN_MB )) && FREE_MIN_MB="$f"; return 0; }
 # prune_tree PRESET: delete build/PRESET when PRUNE_TREES is 1 (a fuzzer's crash
@@ -78,8 +80,11 @@ note_free() { local f; f="$(free_mb)"; (( f < FREE_MIN_MB )) && FREE_MIN_MB="$f"
 prune_tree() {
   [[ "$PRUNE_TREES" == 1 && -d "$ROOT/build/$1" ]] || return 0
   note_free
-  find "$ROOT/build/$1" -mindepth 1 -maxdepth 1 ! -name fuzz-artifacts -exec rm -rf {} +
-  echo "test.sh: pruned build/$1 (ARTSEG_PRUNE_TREES=0 keeps it)"
+  if find "$ROOT/build/$1" -mindepth 1 -maxdepth 1 ! -name fuzz-artifacts -exec rm -rf {} +; then
+    echo "test.sh: pruned build/$1 (ARTSEG_PRUNE_TREES=0 keeps it)"
+  else
+    echo "test.sh: warning: could not prune all of build/$1"
+  fi
 }
 # test_failures LOG: ctest's list of failed tests, or the log's end when it has none.
 test_failures() {

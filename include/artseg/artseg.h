@@ -426,8 +426,9 @@ ARTSEG_API void artseg_destroy(artseg_estimator* estimator);
 ARTSEG_API artseg_status artseg_set_clock(artseg_estimator* estimator, double (*now_s)(void* user),
                                           void* user);
 
-/* A parallel-for the platform provides, for the alignment's nearest-neighbour
- * search (the pairs of every ICP iteration). run(user, task_count, task,
+/* A parallel-for the platform provides, for the estimator's nearest-neighbour
+ * searches (the alignment's pairs in every ICP iteration, the segmentation's
+ * candidate test, the refinement's pairs). run(user, task_count, task,
  * context) must call task(context, i) exactly once for every i in
  * [0, task_count), on any threads in any order or at once, and return only
  * when every call has returned; task_count is at most max_tasks. The tasks
@@ -437,6 +438,7 @@ ARTSEG_API artseg_status artseg_set_clock(artseg_estimator* estimator, double (*
  * (the default) or max_tasks 1: the search runs on the calling thread.
  * ARTSEG_ERR_NULL_ARGUMENT for a NULL estimator, ARTSEG_ERR_INVALID_ARGUMENT
  * for max_tasks outside [1, ARTSEG_MAX_TASKS] (the setting is then unchanged).
+ * The tasks never throw; run must not let its own exceptions reach the library.
  * The port layer offers a thread pool (port/threads/thread_pool.hpp). */
 #define ARTSEG_MAX_TASKS 64
 typedef void (*artseg_task_fn)(void* context, uint32_t task_index);

@@ -22,7 +22,7 @@ struct EstimateOptions {
   // The most the decoded frames kept for the mask stage may take (depth and
   // person-mask bits): 16 MiB holds 36 Kinect v2 frames (461 KB each), 21 Azure ones.
   size_t held_frame_bytes = size_t{16} << 20;
-  // Threads for the alignment's nearest-neighbour search (artseg_set_parallel_for
+  // Threads for the estimator's nearest-neighbour searches (artseg_set_parallel_for
   // through a threads::ThreadPool); 1: the calling thread only. Same output for any count.
   uint32_t threads = 1;
   // Progress: called with a stage name and (done, total) counts: "reading

@@ -30,8 +30,11 @@ CoreRun run_core(const LoadedWorkload& workload, const CoreRunOptions& options) 
   run.create_status = artseg_create(&options.config, &camera, buffer.data(), buffer.size(), &estimator);
   if (run.create_status != ARTSEG_OK) return run;
   artseg_set_clock(estimator, clock_s, nullptr);
-  if (pool != nullptr) {
-    artseg_set_parallel_for(estimator, &threads::ThreadPool::parallel_for, pool.get(), pool->threads());
+  if (pool != nullptr &&
+      artseg_set_parallel_for(estimator, &threads::ThreadPool::parallel_for, pool.get(), pool->threads()) != ARTSEG_OK) {
+    run.create_status = ARTSEG_ERR_INVALID_ARGUMENT;  // not timed as "N threads" when it is serial
+    artseg_destroy(estimator);
+    return run;
   }
   artseg_set_background(estimator, workload.recording.background_depth.counts.data(), width);
 

@@ -19,7 +19,7 @@ struct CoreRunOptions {
   bool person_masks = true;
   // Under valgrind --collect-atstart=no: collect instructions in this region only.
   enum class Instrument { kNone, kPush, kEstimate } instrument = Instrument::kNone;
-  // The alignment's search through a thread pool of this many threads
+  // The estimator's searches through a thread pool of this many threads
   // (artseg_set_parallel_for); 1: none.
   uint32_t threads = 1;
   // Time with the wall clock (CLOCK_MONOTONIC) instead of this thread's CPU

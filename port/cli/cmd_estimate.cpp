@@ -137,7 +137,7 @@ CommandRun setup(CLI::App& app) {
   app.add_flag("--no-timing", options->no_timing, "leave timing_ms out (byte-identical reruns)");
   app.add_flag("--quiet", options->quiet, "no progress on stderr");
   app.add_option("--threads", options->threads,
-                 "threads for the alignment's nearest-neighbour search (same output for any count)")
+                 "threads for the estimator's nearest-neighbour searches (same output for any count)")
       ->check(CLI::Range(1u, static_cast<unsigned>(ARTSEG_MAX_TASKS)))
       ->default_val(1);
   app.add_option("--seed", options->seed, "seed of the random choices (RANSAC)")->each([options](const std::string&) {

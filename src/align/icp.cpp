@@ -118,7 +118,8 @@ constexpr size_t kMaxPairJobs = static_cast<size_t>((kMaxAlignFrames - 1) * (kMa
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
                  double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
                  bool* truncated, const JointEstimate* visibility_estimate, double hidden_margin_m,
-                 double depth_edge_jump_m, const ParallelFor& parallel) {
+                 double depth_edge_jump_m, const ParallelFor& parallel, bool* gathered) {
+  if (gathered != nullptr) *gathered = false;
   PairInputs in;
   in.frames = frames;
   in.estimate = &estimate;
@@ -220,6 +221,7 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
         }
         count += run.count;
       }
+      if (gathered != nullptr) *gathered = true;
       return count;
     }
     // A share filled up: the serial loop decides what fits (and the truncation).

@@ -110,12 +110,15 @@ double gate_at(const IcpSchedule& schedule, int iteration);
 // screened_jump_m says they were screened under this jump before).
 // With a parallel-for, runs of (from, to) frame pairs are searched as tasks,
 // each into its own part of out, and the pairs gathered in the serial order:
-// out and *truncated are what the serial loop gives, bit for bit.
+// the count, out[0, count) and *truncated are what the serial loop gives, bit
+// for bit (past count out may hold leftovers). *gathered (when given) tells
+// whether the tasks' pairs were used (false: serial, or a share filled up and
+// the serial loop ran).
 size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, bool all_pairs,
                  double gate_m, float hand_c_m, bool point_to_plane, Span<Correspondence> out,
                  bool* truncated, const JointEstimate* visibility_estimate = nullptr,
                  double hidden_margin_m = 0.0, double depth_edge_jump_m = 0.0,
-                 const ParallelFor& parallel = ParallelFor{});
+                 const ParallelFor& parallel = ParallelFor{}, bool* gathered = nullptr);
 
 // Runs the schedule from the estimate in place. pair_buffer bounds the pairs.
 // The visibility of the pairs is judged under the estimate it starts from.

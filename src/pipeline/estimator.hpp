@@ -43,7 +43,6 @@ class Estimator {
             double depth_unit_m, Arena arena);
 
   void set_clock(Clock clock) { clock_ = clock; }
-  // The platform's parallel-for for the alignment's association (icp.hpp).
   // The platform's parallel-for for the searches of the alignment, the
   // candidates and the refinement (each gives what it gives serially).
   void set_parallel_for(ParallelFor parallel) {

@@ -13,8 +13,12 @@ struct ParallelFor {
   void* user = nullptr;
   uint32_t max_tasks = 1;
 
-  // Tasks worth splitting work into: 1 without a parallel-for.
-  uint32_t tasks() const { return run != nullptr ? max_tasks : 1u; }
+  // Tasks worth splitting work into: 1 without a parallel-for, never more
+  // than ARTSEG_MAX_TASKS (the callers' per-task arrays).
+  uint32_t tasks() const {
+    if (run == nullptr || max_tasks < 1) return 1u;
+    return max_tasks < ARTSEG_MAX_TASKS ? max_tasks : static_cast<uint32_t>(ARTSEG_MAX_TASKS);
+  }
 
   // Calls task(i) for every i in [0, count) (count <= tasks()), through the
   // parallel-for when there is one and count > 1.
@@ -28,8 +32,10 @@ struct ParallelFor {
   }
 
  private:
+  // noexcept: the library's tasks do not throw, and no exception may cross
+  // the platform's (C) parallel-for.
   template <typename Task>
-  static void trampoline(void* context, uint32_t index) {
+  static void trampoline(void* context, uint32_t index) noexcept {
     (*static_cast<Task*>(context))(index);
   }
 };

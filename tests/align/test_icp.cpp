@@ -329,9 +329,13 @@ TEST_CASE("association through a parallel-for: the serial pairs and truncation, 
           parallel.user = &reversed;
           parallel.max_tasks = tasks;
           std::vector<Correspondence> out(std::max<size_t>(capacity, 1));
-          bool cut = false;
+          bool cut = false, gathered = false;
           const size_t count = associate(run.views, run.start, all_pairs, gate, 0.2f, true,
-                                         Span<Correspondence>(out.data(), capacity), &cut, nullptr, 0.0, 0.0, parallel);
+                                         Span<Correspondence>(out.data(), capacity), &cut, nullptr, 0.0, 0.0, parallel,
+                                         &gathered);
+          // With room for every query the tasks' pairs are used (no serial rerun).
+          if (capacity >= total_queries_all * 5) CHECK(gathered);
+          if (capacity == 0) CHECK_FALSE(gathered);
           CHECK(count == reference_count);
           CHECK(cut == serial_cut);
           size_t differing = 0;
