@@ -1,1 +1,1 @@
-target_sources(artseg_objects PRIVATE axis_band_growth.cpp candidates.cpp clustering.cpp consistent_growth.cpp hidden_growth.cpp mask_state.cpp part_mask.cpp projected_fill.cpp reference_pixels.cpp surface_growth.cpp swept_interior.cpp vacated_growth.cpp)
+target_sources(artseg_objects PRIVATE axis_band_growth.cpp box_window.cpp candidates.cpp clustering.cpp consistent_growth.cpp hidden_growth.cpp mask_state.cpp part_mask.cpp projected_fill.cpp reference_pixels.cpp surface_growth.cpp swept_interior.cpp vacated_growth.cpp)

@@ -10,12 +10,34 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "cloud/image_view.hpp"
 #include "cloud/labels.hpp"
 #include "util/span.hpp"
 
 namespace artseg::segment {
+
+// Pixels a raster sweep skips at once when no part pixel is near them.
+inline constexpr int kSkipBlock = 8;
+
+// Whether any of count mask bytes from p is 255 (a part pixel), eight at a
+// time: a byte is 255 exactly when its complement is 0 (the zero-byte test).
+inline bool any_part_in(const uint8_t* p, size_t count) {
+  constexpr uint64_t kOnes = 0x0101010101010101ULL;
+  constexpr uint64_t kHighs = 0x8080808080808080ULL;
+  size_t k = 0;
+  for (; k + 8 <= count; k += 8) {
+    uint64_t word = 0;
+    std::memcpy(&word, p + k, 8);
+    const uint64_t complement = ~word;
+    if (((complement - kOnes) & ~complement & kHighs) != 0) return true;
+  }
+  for (; k < count; ++k) {
+    if (p[k] == 255) return true;
+  }
+  return false;
+}
 
 // mask: 255 = part, 0 = not, grown in place; returns the pixels added.
 // qualifies(pixel, z_m) judges a continuous candidate. Deterministic; no allocation.
@@ -46,14 +68,13 @@ size_t grow_connected(const cloud::DepthView& depth, const cloud::LabelSettings&
   // a part pixel on its left or above, so it starts at the first such row and
   // ends past the last one once a row stays without part pixels; the backward
   // sweep likewise upward. The rows it skips could take nothing.
+  uint8_t* const cells = mask.data();
+  const int width_px = depth.width;
   int first_row = depth.height, last_row = -1;
   for (int v = 0; v < depth.height; ++v) {
-    for (size_t k = static_cast<size_t>(v) * width; k < static_cast<size_t>(v + 1) * width; ++k) {
-      if (mask[k] == kPart) {
-        first_row = std::min(first_row, v);
-        last_row = v;
-        break;
-      }
+    if (any_part_in(cells + static_cast<size_t>(v) * width, width)) {
+      first_row = std::min(first_row, v);
+      last_row = v;
     }
   }
   size_t added = 0;
@@ -66,11 +87,31 @@ size_t grow_connected(const cloud::DepthView& depth, const cloud::LabelSettings&
     for (int v = forward ? first_row : last_row; v >= 0 && v < depth.height; v += step) {
       const bool inside = v >= first_row && v <= last_row;
       if (!inside && !previous_has_part) break;
+      const uint8_t* const row = cells + static_cast<size_t>(v) * width;
+      const int v_before = v - step;  // the row the sweep came from
+      const uint8_t* const before =
+          (v_before >= 0 && v_before < depth.height) ? cells + static_cast<size_t>(v_before) * width : nullptr;
       bool has_part = false;
-      for (int i = 0; i < depth.width; ++i) {
-        const int u = forward ? i : depth.width - 1 - i;
+      for (int i = 0; i < width_px;) {
+        const int u = forward ? i : width_px - 1 - i;
+        // A block of kSkipBlock pixels in sweep order, none with a part pixel
+        // before it in the row (left, forward) or in the row swept before: none
+        // can be taken (each one's earlier neighbour in the row is in the
+        // block or before it and stays off the part). Same result, fewer reads.
+        if (i >= 1 && i + kSkipBlock < width_px) {
+          const int block_low = forward ? u : u - (kSkipBlock - 1);  // leftmost pixel of the block
+          const int beside_low = forward ? u - 1 : u - (kSkipBlock - 2);  // the pixels just before each
+          if ((before == nullptr || !any_part_in(before + block_low, kSkipBlock)) &&
+              !any_part_in(row + beside_low, kSkipBlock)) {
+            // The block's last pixel in sweep order is not among those checked.
+            has_part = has_part || row[forward ? u + kSkipBlock - 1 : u - (kSkipBlock - 1)] == kPart;
+            i += kSkipBlock;
+            continue;
+          }
+        }
         if (try_take(u, v, u - step, v) || try_take(u, v, u, v - step)) ++added_now;
-        has_part = has_part || mask[static_cast<size_t>(v) * width + static_cast<size_t>(u)] == kPart;
+        has_part = has_part || row[u] == kPart;
+        ++i;
       }
       if (has_part) {
         new_first = std::min(new_first, v);

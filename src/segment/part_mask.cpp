@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "cloud/depth_noise.hpp"
+#include "segment/box_window.hpp"
 #include "segment/reference_pixels.hpp"
 
 namespace artseg::segment {
@@ -49,13 +50,15 @@ size_t part_mask_with(const cloud::DepthView& depth, const MetresOf& metres_of, 
   const auto vote_radius_m = static_cast<float>(settings.vote_radius_factor * static_cast<double>(reference.voxel_m));
   const Eigen::Matrix3f rotation = T_ref_frame.rotation.cast<float>();
   const Eigen::Vector3f translation = T_ref_frame.translation.cast<float>();
+  // Only pixels whose rays can see the box can pass part_box.contains() below.
+  const BoxWindow window = box_window(part_box, T_ref_frame);
   size_t count = 0;
   for (int v = 0; v < depth.height; ++v) {
     for (int u = 0; u < depth.width; ++u) {
       const size_t pixel = static_cast<size_t>(v) * static_cast<size_t>(depth.width) + static_cast<size_t>(u);
       mask_out[pixel] = 0;
       const cloud::PixelLabel label = labels[pixel];
-      if (label == cloud::PixelLabel::kInvalid) continue;
+      if (label == cloud::PixelLabel::kInvalid || !window.contains(rays.ray(pixel))) continue;
       const float z = metres_of(depth.at(u, v));
       if (z <= 0.0f) continue;
       const Eigen::Vector3f x = rays.point(pixel, z);

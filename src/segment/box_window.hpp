@@ -1,0 +1,40 @@
+// The viewing rays through which a frame can see a point of a box given in the
+// reference frame (a cheap first test for the per-pixel mask loops: a pixel
+// whose ray (x/z, y/z) lies outside the window cannot hold a point that, moved
+// back to the reference, falls in the box).
+//
+// The box moved into the frame is convex; when all its corners are in front
+// of the camera, every point of it projects (x/z, y/z) into the convex hull of
+// the corners' projections, so into their bounding rectangle. The rectangle is
+// grown by kBoxWindowMargin, far more than the float rounding of a pixel's
+// point (micrometres at these depths), so the test never drops a pixel the
+// exact test would take. Rays are normalized image coordinates (RayTable), so
+// lens distortion does not enter.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "geometry/rigid_motion.hpp"
+#include "segment/part_mask.hpp"
+
+namespace artseg::segment {
+
+// Normalized image units (about half a Kinect v2 pixel).
+inline constexpr double kBoxWindowMargin = 1e-3;
+// A corner nearer the camera plane than this (or behind it): no window.
+inline constexpr double kBoxWindowMinDepthM = 0.05;
+
+struct BoxWindow {
+  bool everywhere = true;  // no restriction (a corner near or behind the camera, or no box)
+  float x_low = 0.0f, x_high = 0.0f, y_low = 0.0f, y_high = 0.0f;
+  bool contains(const Eigen::Vector2f& ray) const {
+    return everywhere || (ray.x() >= x_low && ray.x() <= x_high && ray.y() >= y_low && ray.y() <= y_high);
+  }
+};
+
+// The window of box_ref (reference frame) seen from the frame T_ref_frame
+// maps into the reference (x_ref = T_ref_frame(x)). An empty box (low above
+// high on an axis) or a non-finite corner gives `everywhere`.
+BoxWindow box_window(const Box3f& box_ref, const geometry::RigidMotion& T_ref_frame);
+
+}  // namespace artseg::segment
