@@ -1,7 +1,9 @@
 #include "cloud/mask_bits.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
+#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -17,6 +19,17 @@ uint8_t byte_of(const uint8_t* mask) {
   for (unsigned b = 0; b < 8; ++b) byte |= (mask[b] != 0 ? 1u : 0u) << b;
   return static_cast<uint8_t>(byte);
 }
+
+// For each byte of bits, its eight 0/1 values, the first from bit 0.
+using SpreadTable = std::array<std::array<uint8_t, 8>, 256>;
+constexpr SpreadTable make_spread_table() {
+  SpreadTable table{};
+  for (unsigned byte = 0; byte < 256; ++byte) {
+    for (unsigned b = 0; b < 8; ++b) table[byte][b] = static_cast<uint8_t>((byte >> b) & 1u);
+  }
+  return table;
+}
+constexpr SpreadTable kSpread = make_spread_table();
 
 }  // namespace
 
@@ -61,7 +74,9 @@ void pack_mask_bits(const uint8_t* mask, size_t stride, int width, int height, S
 
 void unpack_mask_bits(Span<const uint8_t> bits, Span<uint8_t> values) {
   const size_t covered = std::min(values.size(), bits.size() * 8);
-  for (size_t k = 0; k < covered; ++k) values[k] = static_cast<uint8_t>((static_cast<unsigned>(bits[k / 8]) >> (k % 8)) & 1u);
+  size_t k = 0;
+  for (; k + 8 <= covered; k += 8) std::memcpy(values.data() + k, kSpread[bits[k / 8]].data(), 8);
+  for (; k < covered; ++k) values[k] = static_cast<uint8_t>((static_cast<unsigned>(bits[k / 8]) >> (k % 8)) & 1u);
   std::fill(values.begin() + covered, values.end(), uint8_t{0});
 }
 

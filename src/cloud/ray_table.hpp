@@ -17,8 +17,18 @@ class RayTable {
   static size_t entries(const geometry::PinholeCamera& camera) {
     return static_cast<size_t>(camera.width) * static_cast<size_t>(camera.height);
   }
-  // storage: entries(camera) elements.
-  void build(const geometry::PinholeCamera& camera, Span<Vec2f> storage);
+  // The bounds table: the (least, greatest) y of each row's rays, then the
+  // (least, greatest) x of each column's rays.
+  static size_t bound_entries(const geometry::PinholeCamera& camera) {
+    return static_cast<size_t>(camera.width) + static_cast<size_t>(camera.height);
+  }
+  // storage: entries(camera) elements; bounds: bound_entries(camera) or
+  // empty (no bounds: has_bounds() is false).
+  void build(const geometry::PinholeCamera& camera, Span<Vec2f> storage, Span<Vec2f> bounds = {});
+  bool has_bounds() const { return !bounds_.empty(); }
+  // (least, greatest) ray y of row v / ray x of column u; requires has_bounds().
+  const Vec2f& row_y_bounds(int v) const { return bounds_[static_cast<size_t>(v)]; }
+  const Vec2f& column_x_bounds(int u) const { return bounds_[static_cast<size_t>(height_ + u)]; }
 
   Vec3f point(size_t pixel, float depth_m) const {
     const Vec2f& r = rays_[pixel];
@@ -30,6 +40,7 @@ class RayTable {
 
  private:
   Span<Vec2f> rays_;
+  Span<Vec2f> bounds_;
   int width_ = 0;
   int height_ = 0;
 };

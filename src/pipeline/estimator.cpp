@@ -106,7 +106,7 @@ Estimator::Estimator(const EstimatorSettings& settings, const geometry::PinholeC
       hand_gate_(settings.hand_jump_gate_m) {
   layout(arena_);
   if (!arena_.measuring() && !arena_.exhausted()) {
-    rays_.build(camera_, ray_storage_);
+    rays_.build(camera_, ray_storage_, ray_bounds_storage_);
     depth_table_.build(depth_unit_m_, settings_.cloud.labels, depth_table_storage_);
   }
 }
@@ -119,6 +119,7 @@ void Estimator::layout(Arena& arena) {
   const size_t pixels = pixel_count();
   const size_t capacity = settings_.max_points_per_frame;
   ray_storage_ = arena.allocate<cloud::Vec2f>(pixels);
+  ray_bounds_storage_ = arena.allocate<cloud::Vec2f>(cloud::RayTable::bound_entries(camera_));
   depth_table_storage_ = arena.allocate<float>(cloud::DepthTable::kEntries);
   background_depth_ = arena.allocate<uint16_t>(pixels);
   // The background is where the part is segmented: it gets more points.

@@ -117,6 +117,7 @@ class Estimator {
   Clock clock_;
 
   Span<cloud::Vec2f> ray_storage_;
+  Span<cloud::Vec2f> ray_bounds_storage_;
   cloud::RayTable rays_;
   Span<float> depth_table_storage_;
   cloud::DepthTable depth_table_;  // count -> metres of depth_unit_m_ and settings_.cloud.labels

@@ -1,22 +1,33 @@
 #include "segment/box_window.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace artseg::segment {
 
-BoxWindow box_window(const Box3f& box_ref, const geometry::RigidMotion& T_ref_frame) {
-  BoxWindow window;
+namespace {
+
+bool is_empty(const Box3f& box) {
   for (int axis = 0; axis < 3; ++axis) {
-    if (!(box_ref.low[axis] <= box_ref.high[axis])) return window;
+    if (!(box.low[axis] <= box.high[axis])) return true;
   }
-  const geometry::RigidMotion T_frame_ref = T_ref_frame.inverse();
+  return false;
+}
+
+Vec3 corner(const Box3f& box, int k) {
+  return Vec3((k & 1) != 0 ? box.high.x() : box.low.x(), (k & 2) != 0 ? box.high.y() : box.low.y(),
+              (k & 4) != 0 ? box.high.z() : box.low.z());
+}
+
+}  // namespace
+
+BoxWindow hull_window(const Vec3* points_frame, size_t count) {
+  BoxWindow window;
+  if (count == 0) return window;
   double x_low = HUGE_VAL, x_high = -HUGE_VAL, y_low = HUGE_VAL, y_high = -HUGE_VAL;
-  for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 c_ref((corner & 1) != 0 ? box_ref.high.x() : box_ref.low.x(),
-                               (corner & 2) != 0 ? box_ref.high.y() : box_ref.low.y(),
-                               (corner & 4) != 0 ? box_ref.high.z() : box_ref.low.z());
-    const Vec3 c = T_frame_ref.apply(c_ref);
+  for (size_t k = 0; k < count; ++k) {
+    const Vec3& c = points_frame[k];
     if (!c.allFinite() || !(c.z() >= kBoxWindowMinDepthM)) return window;
     x_low = std::min(x_low, c.x() / c.z());
     x_high = std::max(x_high, c.x() / c.z());
@@ -29,6 +40,51 @@ BoxWindow box_window(const Box3f& box_ref, const geometry::RigidMotion& T_ref_fr
   window.y_low = static_cast<float>(y_low - kBoxWindowMargin);
   window.y_high = static_cast<float>(y_high + kBoxWindowMargin);
   return window;
+}
+
+PixelRect window_rect(const BoxWindow& window, const cloud::RayTable& rays) {
+  PixelRect rect{0, rays.width(), 0, rays.height()};
+  if (window.everywhere || !rays.has_bounds()) return rect;
+  const auto overlaps = [](const cloud::Vec2f& bounds, float low, float high) {
+    return bounds.x() <= high && bounds.y() >= low;
+  };
+  int first = -1, last = -1;
+  for (int v = 0; v < rays.height(); ++v) {
+    if (!overlaps(rays.row_y_bounds(v), window.y_low, window.y_high)) continue;
+    if (first < 0) first = v;
+    last = v;
+  }
+  if (first < 0) return PixelRect{};
+  rect.v_begin = first;
+  rect.v_end = last + 1;
+  first = last = -1;
+  for (int u = 0; u < rays.width(); ++u) {
+    if (!overlaps(rays.column_x_bounds(u), window.x_low, window.x_high)) continue;
+    if (first < 0) first = u;
+    last = u;
+  }
+  if (first < 0) return PixelRect{};
+  rect.u_begin = first;
+  rect.u_end = last + 1;
+  return rect;
+}
+
+BoxWindow box_window(const Box3f& box_ref, const geometry::RigidMotion& T_ref_frame) {
+  if (is_empty(box_ref)) return BoxWindow{};
+  const geometry::RigidMotion T_frame_ref = T_ref_frame.inverse();
+  std::array<Vec3, 8> corners;
+  for (int k = 0; k < 8; ++k) corners[static_cast<size_t>(k)] = T_frame_ref.apply(corner(box_ref, k));
+  return hull_window(corners.data(), corners.size());
+}
+
+BoxWindow swept_box_window(const Box3f& box, const Vec3& direction, double reach_m) {
+  if (is_empty(box)) return BoxWindow{};
+  std::array<Vec3, 16> corners;
+  for (int k = 0; k < 8; ++k) {
+    corners[static_cast<size_t>(k)] = corner(box, k);
+    corners[static_cast<size_t>(k) + 8] = corner(box, k) - reach_m * direction;
+  }
+  return hull_window(corners.data(), corners.size());
 }
 
 }  // namespace artseg::segment

@@ -12,8 +12,11 @@
 // lens distortion does not enter.
 #pragma once
 
+#include <cstddef>
+
 #include <Eigen/Core>
 
+#include "cloud/ray_table.hpp"
 #include "geometry/rigid_motion.hpp"
 #include "segment/part_mask.hpp"
 
@@ -32,9 +35,30 @@ struct BoxWindow {
   }
 };
 
+// Pixels [u_begin, u_end) x [v_begin, v_end).
+struct PixelRect {
+  int u_begin = 0, u_end = 0, v_begin = 0, v_end = 0;
+};
+
+// The rows and columns of the table's image that hold a ray in the window:
+// a pixel outside the rectangle has its ray outside the window (its row's
+// or column's rays all are). The whole image when the window is everywhere
+// or the table has no bounds; an empty rectangle when no ray can be in it.
+PixelRect window_rect(const BoxWindow& window, const cloud::RayTable& rays);
+
+// The window of the convex hull of points_frame[0, count) (camera frame):
+// the bounds of their x/z, y/z grown by kBoxWindowMargin; `everywhere` when
+// count is 0 or a point is non-finite or nearer than kBoxWindowMinDepthM.
+BoxWindow hull_window(const Vec3* points_frame, size_t count);
+
 // The window of box_ref (reference frame) seen from the frame T_ref_frame
 // maps into the reference (x_ref = T_ref_frame(x)). An empty box (low above
-// high on an axis) or a non-finite corner gives `everywhere`.
+// high on an axis) gives `everywhere`.
 BoxWindow box_window(const Box3f& box_ref, const geometry::RigidMotion& T_ref_frame);
+
+// The window of the pixels whose points x have x + a * direction in box (a
+// camera-frame box) for some a in [0, reach_m]: the hull of the box's corners
+// and of the corners moved by -reach_m * direction (a swept box is convex).
+BoxWindow swept_box_window(const Box3f& box, const Vec3& direction, double reach_m);
 
 }  // namespace artseg::segment

@@ -1,6 +1,8 @@
 #include "segment/part_mask.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "cloud/depth_noise.hpp"
 #include "segment/box_window.hpp"
@@ -52,11 +54,13 @@ size_t part_mask_with(const cloud::DepthView& depth, const MetresOf& metres_of, 
   const Eigen::Vector3f translation = T_ref_frame.translation.cast<float>();
   // Only pixels whose rays can see the box can pass part_box.contains() below.
   const BoxWindow window = box_window(part_box, T_ref_frame);
+  const PixelRect rect = window_rect(window, rays);  // the window's rows and columns
+  const size_t image_pixels = static_cast<size_t>(depth.width) * static_cast<size_t>(depth.height);
+  std::fill(mask_out.begin(), mask_out.begin() + static_cast<std::ptrdiff_t>(image_pixels), uint8_t{0});
   size_t count = 0;
-  for (int v = 0; v < depth.height; ++v) {
-    for (int u = 0; u < depth.width; ++u) {
+  for (int v = rect.v_begin; v < std::min(rect.v_end, depth.height); ++v) {
+    for (int u = rect.u_begin; u < std::min(rect.u_end, depth.width); ++u) {
       const size_t pixel = static_cast<size_t>(v) * static_cast<size_t>(depth.width) + static_cast<size_t>(u);
-      mask_out[pixel] = 0;
       const cloud::PixelLabel label = labels[pixel];
       if (label == cloud::PixelLabel::kInvalid || !window.contains(rays.ray(pixel))) continue;
       const float z = metres_of(depth.at(u, v));

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cloud/depth_noise.hpp"
+#include "segment/box_window.hpp"
 
 namespace artseg::segment {
 
@@ -43,11 +44,16 @@ size_t take_swept_interior(const cloud::DepthView& depth, Span<const cloud::Pixe
   const Eigen::Vector3f t = joint.direction.cast<float>().normalized();
   const float step_m = reference.voxel_m;
   const auto u_high = static_cast<float>(settings.max_depth_m);
+  // Only pixels whose rays can see the box swept back along the line can pass segment_meets_box().
+  const BoxWindow window = swept_box_window(part_box, t.cast<double>(), static_cast<double>(u_high));
+  const PixelRect rect = window_rect(window, rays);
   size_t added = 0;
-  for (int v = 0; v < depth.height; ++v) {
-    for (int u = 0; u < depth.width; ++u) {
+  for (int v = rect.v_begin; v < std::min(rect.v_end, depth.height); ++v) {
+    for (int u = rect.u_begin; u < std::min(rect.u_end, depth.width); ++u) {
       const size_t pixel = static_cast<size_t>(v) * static_cast<size_t>(depth.width) + static_cast<size_t>(u);
-      if (mask[pixel] != 0 || labels[pixel] != cloud::PixelLabel::kDynamic) continue;
+      if (mask[pixel] != 0 || labels[pixel] != cloud::PixelLabel::kDynamic || !window.contains(rays.ray(pixel))) {
+        continue;
+      }
       const float z = cloud::depth_or_zero_m(depth.at(u, v), depth.unit_m, range);
       if (z <= 0.0f) continue;
       const auto threshold_m = static_cast<float>(

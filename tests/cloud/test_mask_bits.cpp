@@ -54,6 +54,10 @@ TEST_CASE("pack_mask_bits into too few bytes writes only zeros; unpack_mask_bits
     INFO("pixel " << k);
     CHECK(values[k] == (k < mask.size() && mask[k] != 0 ? 1 : 0));
   }
+  // Fewer values than bits, not a multiple of eight: the first 13 bits.
+  std::vector<uint8_t> few(13, 7);
+  artseg::cloud::unpack_mask_bits(Span<const uint8_t>(bits.data(), bits.size()), Span<uint8_t>(few.data(), few.size()));
+  for (size_t k = 0; k < few.size(); ++k) CHECK(few[k] == (mask[k] != 0 ? 1 : 0));
 }
 
 TEST_CASE("set_nonzero_to gives on where the byte is not 0, like a per-byte loop, in place too") {

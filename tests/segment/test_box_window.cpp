@@ -18,6 +18,7 @@ using artseg::Vec3;
 using artseg::segment::Box3f;
 using artseg::segment::box_window;
 using artseg::segment::BoxWindow;
+using artseg::segment::swept_box_window;
 
 namespace {
 
@@ -47,9 +48,13 @@ Vec3 random_vector(std::mt19937_64& rng, double lo, double hi) {
 TEST_CASE("box window: every pixel whose moved-back point falls in the box has its ray in the window") {
   const artseg::geometry::PinholeCamera camera = distorted_camera();
   std::vector<artseg::cloud::Vec2f> storage(artseg::cloud::RayTable::entries(camera));
+  std::vector<artseg::cloud::Vec2f> bounds(artseg::cloud::RayTable::bound_entries(camera));
   artseg::cloud::RayTable rays;
-  rays.build(camera, Span<artseg::cloud::Vec2f>(storage.data(), storage.size()));
+  rays.build(camera, Span<artseg::cloud::Vec2f>(storage.data(), storage.size()),
+             Span<artseg::cloud::Vec2f>(bounds.data(), bounds.size()));
+  REQUIRE(rays.has_bounds());
   std::mt19937_64 rng(20261225);
+  size_t pixels_outside_rect = 0;
   size_t inside = 0, restricted = 0, trials_with_window = 0;
   for (int trial = 0; trial < 60; ++trial) {
     // A box in the reference, in front of the camera, and a frame moved by a
@@ -71,9 +76,17 @@ TEST_CASE("box window: every pixel whose moved-back point falls in the box has i
     // every pixel crossing the box has samples in it.
     const double z_low = std::max(0.1, centre.z() - 2.0 * half.norm() - 0.4);
     const double z_high = centre.z() + 2.0 * half.norm() + 0.4;
+    // The window's rows and columns: a pixel outside them is outside the window.
+    const artseg::segment::PixelRect rect = artseg::segment::window_rect(window, rays);
     for (size_t pixel = 0; pixel < storage.size(); ++pixel) {
       const bool in_window = window.contains(rays.ray(pixel));
       if (!in_window) ++restricted;
+      const auto u = static_cast<int>(pixel % static_cast<size_t>(camera.width));
+      const auto v = static_cast<int>(pixel / static_cast<size_t>(camera.width));
+      if (u < rect.u_begin || u >= rect.u_end || v < rect.v_begin || v >= rect.v_end) {
+        ++pixels_outside_rect;
+        if (in_window) FAIL("pixel " << pixel << " is in the window outside its rows and columns");
+      }
       for (int k = 0; k <= 400; ++k) {
         const auto z = static_cast<float>(z_low + (z_high - z_low) * k / 400.0);
         const Eigen::Vector3f x_ref = rotation * rays.point(pixel, z) + translation;
@@ -86,6 +99,7 @@ TEST_CASE("box window: every pixel whose moved-back point falls in the box has i
   CHECK(trials_with_window >= 50);
   CHECK(inside > 100000);                     // the check is not vacuous
   CHECK(restricted > storage.size() * 60 / 4);  // and the window leaves most rays out
+  CHECK(pixels_outside_rect > restricted / 2);   // most of them outside its rows and columns
 }
 
 TEST_CASE("box window: a corner behind or at the camera, or an empty box, restricts nothing") {
@@ -103,4 +117,58 @@ TEST_CASE("box window: a corner behind or at the camera, or an empty box, restri
   RigidMotion behind;
   behind.translation = Vec3(0.0, 0.0, 2.0);  // the frame sees the box 2 m nearer: behind it
   CHECK(box_window(box, behind).everywhere);
+  // No bounds in the table, or a window everywhere: the whole image.
+  const artseg::geometry::PinholeCamera camera = distorted_camera();
+  std::vector<artseg::cloud::Vec2f> storage(artseg::cloud::RayTable::entries(camera));
+  std::vector<artseg::cloud::Vec2f> bounds(artseg::cloud::RayTable::bound_entries(camera));
+  artseg::cloud::RayTable plain, bounded;
+  plain.build(camera, Span<artseg::cloud::Vec2f>(storage.data(), storage.size()));
+  const artseg::segment::PixelRect whole = artseg::segment::window_rect(in_front, plain);
+  CHECK((whole.u_begin == 0 && whole.u_end == camera.width && whole.v_begin == 0 && whole.v_end == camera.height));
+  bounded.build(camera, Span<artseg::cloud::Vec2f>(storage.data(), storage.size()),
+                Span<artseg::cloud::Vec2f>(bounds.data(), bounds.size()));
+  CHECK(artseg::segment::window_rect(BoxWindow{}, bounded).u_end == camera.width);
+  // A window off the image: no pixel.
+  BoxWindow aside;
+  aside.everywhere = false;
+  aside.x_low = 50.0f;
+  aside.x_high = 51.0f;
+  const artseg::segment::PixelRect none = artseg::segment::window_rect(aside, bounded);
+  CHECK((none.u_begin == none.u_end || none.v_begin == none.v_end));
+}
+
+TEST_CASE("swept box window: every pixel whose point, moved along the line, meets the box has its ray in the window") {
+  const artseg::geometry::PinholeCamera camera = distorted_camera();
+  std::vector<artseg::cloud::Vec2f> storage(artseg::cloud::RayTable::entries(camera));
+  artseg::cloud::RayTable rays;
+  rays.build(camera, Span<artseg::cloud::Vec2f>(storage.data(), storage.size()));
+  std::mt19937_64 rng(20261226);
+  size_t met = 0, restricted = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Vec3 centre = Vec3(uni(rng, -0.6, 0.6), uni(rng, -0.5, 0.5), uni(rng, 1.0, 3.0));
+    const Vec3 half = random_vector(rng, 0.03, 0.3);
+    Box3f box;
+    box.low = (centre - half).cast<float>();
+    box.high = (centre + half).cast<float>();
+    const Eigen::Vector3f t = random_vector(rng, -1.0, 1.0).normalized().cast<float>();
+    const auto reach_m = static_cast<float>(uni(rng, 0.05, 0.5));
+    const BoxWindow window = swept_box_window(box, t.cast<double>(), static_cast<double>(reach_m));
+    REQUIRE_FALSE(window.everywhere);
+    const double z_low = std::max(0.1, centre.z() - 2.0 * half.norm() - 0.6);
+    const double z_high = centre.z() + 2.0 * half.norm() + 0.6;
+    for (size_t pixel = 0; pixel < storage.size(); ++pixel) {
+      const bool in_window = window.contains(rays.ray(pixel));
+      if (!in_window) ++restricted;
+      for (int k = 0; k <= 100; ++k) {
+        const Eigen::Vector3f x = rays.point(pixel, static_cast<float>(z_low + (z_high - z_low) * k / 100.0));
+        bool meets = false;
+        for (int j = 0; j <= 40 && !meets; ++j) meets = box.contains(x + (reach_m * static_cast<float>(j) / 40.0f) * t);
+        if (!meets) continue;
+        ++met;
+        if (!in_window) FAIL("pixel " << pixel << " meets the swept box outside the window");
+      }
+    }
+  }
+  CHECK(met > 50000);
+  CHECK(restricted > storage.size() * 40 / 4);
 }
