@@ -42,9 +42,9 @@ BoxWindow hull_window(const Vec3* points_frame, size_t count) {
   return window;
 }
 
-PixelRect window_rect(const BoxWindow& window, const cloud::RayTable& rays) {
-  PixelRect rect{0, rays.width(), 0, rays.height()};
-  if (window.everywhere || !rays.has_bounds()) return rect;
+PixelRect window_rect(const BoxWindow& window, const cloud::RayTable& rays, int width, int height) {
+  PixelRect rect{0, width, 0, height};
+  if (window.everywhere || !rays.has_bounds() || rays.width() != width || rays.height() != height) return rect;
   const auto overlaps = [](const cloud::Vec2f& bounds, float low, float high) {
     return bounds.x() <= high && bounds.y() >= low;
   };
@@ -77,12 +77,12 @@ BoxWindow box_window(const Box3f& box_ref, const geometry::RigidMotion& T_ref_fr
   return hull_window(corners.data(), corners.size());
 }
 
-BoxWindow swept_box_window(const Box3f& box, const Vec3& direction, double reach_m) {
-  if (is_empty(box)) return BoxWindow{};
+BoxWindow swept_box_window(const Box3f& box_frame, const Vec3& direction, double reach_m) {
+  if (is_empty(box_frame)) return BoxWindow{};
   std::array<Vec3, 16> corners;
   for (int k = 0; k < 8; ++k) {
-    corners[static_cast<size_t>(k)] = corner(box, k);
-    corners[static_cast<size_t>(k) + 8] = corner(box, k) - reach_m * direction;
+    corners[static_cast<size_t>(k)] = corner(box_frame, k);
+    corners[static_cast<size_t>(k) + 8] = corner(box_frame, k) - reach_m * direction;
   }
   return hull_window(corners.data(), corners.size());
 }

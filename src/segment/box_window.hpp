@@ -22,7 +22,7 @@
 
 namespace artseg::segment {
 
-// Normalized image units (about half a Kinect v2 pixel).
+// Normalized image units (about a third of a Kinect v2 pixel: fx ~ 365 px).
 inline constexpr double kBoxWindowMargin = 1e-3;
 // A corner nearer the camera plane than this (or behind it): no window.
 inline constexpr double kBoxWindowMinDepthM = 0.05;
@@ -40,11 +40,12 @@ struct PixelRect {
   int u_begin = 0, u_end = 0, v_begin = 0, v_end = 0;
 };
 
-// The rows and columns of the table's image that hold a ray in the window:
-// a pixel outside the rectangle has its ray outside the window (its row's
-// or column's rays all are). The whole image when the window is everywhere
-// or the table has no bounds; an empty rectangle when no ray can be in it.
-PixelRect window_rect(const BoxWindow& window, const cloud::RayTable& rays);
+// The rows and columns of a width x height image that hold a ray in the
+// window: a pixel outside the rectangle has its ray outside the window (its
+// row's or column's rays all are). The whole image when the window is
+// everywhere, or the table has no bounds or is not of that size; an empty
+// rectangle when no ray can be in it.
+PixelRect window_rect(const BoxWindow& window, const cloud::RayTable& rays, int width, int height);
 
 // The window of the convex hull of points_frame[0, count) (camera frame):
 // the bounds of their x/z, y/z grown by kBoxWindowMargin; `everywhere` when
@@ -52,13 +53,15 @@ PixelRect window_rect(const BoxWindow& window, const cloud::RayTable& rays);
 BoxWindow hull_window(const Vec3* points_frame, size_t count);
 
 // The window of box_ref (reference frame) seen from the frame T_ref_frame
-// maps into the reference (x_ref = T_ref_frame(x)). An empty box (low above
-// high on an axis) gives `everywhere`.
+// maps into the reference (x_ref = T_ref_frame(x)); T_ref_frame is rigid (its
+// rotation orthonormal: the frame's corners are found through its inverse).
+// An empty box (low above high on an axis) gives `everywhere`.
 BoxWindow box_window(const Box3f& box_ref, const geometry::RigidMotion& T_ref_frame);
 
-// The window of the pixels whose points x have x + a * direction in box (a
-// camera-frame box) for some a in [0, reach_m]: the hull of the box's corners
-// and of the corners moved by -reach_m * direction (a swept box is convex).
-BoxWindow swept_box_window(const Box3f& box, const Vec3& direction, double reach_m);
+// The window of the pixels whose points x have x + a * direction in
+// box_frame (a camera-frame box) for some a in [0, reach_m]: the hull of the
+// box's corners and of the corners moved by -reach_m * direction (a swept box
+// is convex).
+BoxWindow swept_box_window(const Box3f& box_frame, const Vec3& direction, double reach_m);
 
 }  // namespace artseg::segment

@@ -18,12 +18,15 @@
 
 namespace artseg::segment {
 
+// A part pixel's mask value (the growth's input and output: 255 or 0).
+inline constexpr uint8_t kMaskPart = 255;
 // Pixels a raster sweep skips at once when no part pixel is near them.
 inline constexpr int kSkipBlock = 8;
 
-// Whether any of count mask bytes from p is 255 (a part pixel), eight at a
+// Whether any of count mask bytes from p is kMaskPart (255), eight at a
 // time: a byte is 255 exactly when its complement is 0 (the zero-byte test).
 inline bool any_part_in(const uint8_t* p, size_t count) {
+  static_assert(kMaskPart == 255, "the zero-byte test finds 255 bytes");
   constexpr uint64_t kOnes = 0x0101010101010101ULL;
   constexpr uint64_t kHighs = 0x8080808080808080ULL;
   size_t k = 0;
@@ -34,7 +37,7 @@ inline bool any_part_in(const uint8_t* p, size_t count) {
     if (((complement - kOnes) & ~complement & kHighs) != 0) return true;
   }
   for (; k < count; ++k) {
-    if (p[k] == 255) return true;
+    if (p[k] == kMaskPart) return true;
   }
   return false;
 }
@@ -46,7 +49,7 @@ size_t grow_connected(const cloud::DepthView& depth, const cloud::LabelSettings&
                       int max_sweeps, Span<uint8_t> mask, const Qualifies& qualifies) {
   // Mask values while growing: kChecked marks a pixel found not to qualify (it
   // is cleared to 0 at the end), so each pixel is judged at most once.
-  constexpr uint8_t kPart = 255;
+  constexpr uint8_t kPart = kMaskPart;
   constexpr uint8_t kChecked = 1;
   const auto width = static_cast<size_t>(depth.width);
   const auto continuity = static_cast<float>(continuity_factor);
@@ -98,7 +101,7 @@ size_t grow_connected(const cloud::DepthView& depth, const cloud::LabelSettings&
         // before it in the row (left, forward) or in the row swept before: none
         // can be taken (each one's earlier neighbour in the row is in the
         // block or before it and stays off the part). Same result, fewer reads.
-        if (i >= 1 && i + kSkipBlock < width_px) {
+        if (i >= 1 && i + kSkipBlock <= width_px) {
           const int block_low = forward ? u : u - (kSkipBlock - 1);  // leftmost pixel of the block
           const int beside_low = forward ? u - 1 : u - (kSkipBlock - 2);  // the pixels just before each
           if ((before == nullptr || !any_part_in(before + block_low, kSkipBlock)) &&

@@ -54,7 +54,7 @@ size_t part_mask_with(const cloud::DepthView& depth, const MetresOf& metres_of, 
   const Eigen::Vector3f translation = T_ref_frame.translation.cast<float>();
   // Only pixels whose rays can see the box can pass part_box.contains() below.
   const BoxWindow window = box_window(part_box, T_ref_frame);
-  const PixelRect rect = window_rect(window, rays);  // the window's rows and columns
+  const PixelRect rect = window_rect(window, rays, depth.width, depth.height);  // the window's rows and columns
   const size_t image_pixels = static_cast<size_t>(depth.width) * static_cast<size_t>(depth.height);
   std::fill(mask_out.begin(), mask_out.begin() + static_cast<std::ptrdiff_t>(image_pixels), uint8_t{0});
   size_t count = 0;

@@ -65,7 +65,7 @@ Box3f part_bounds(const cloud::FrameCloud& reference, Span<const uint8_t> part_f
 // Writes 255 (part) or 0 for every pixel of the frame to mask_out (width *
 // height entries) and returns the part's pixel count. labels are the frame's
 // label_pixels() output; T_ref_frame moves the frame's points back to the
-// reference, T(J, -m_frame). pixels (may be null): the reference's per-pixel
+// reference, T(J, -m_frame) (a rigid motion: box_window.hpp). pixels (may be null): the reference's per-pixel
 // part mask, which judges a moved-back point where it sees that point.
 size_t part_mask(const cloud::DepthView& depth, Span<const cloud::PixelLabel> labels,
                  const cloud::RayTable& rays, const cloud::LabelSettings& range,

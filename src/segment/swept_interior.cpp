@@ -46,7 +46,7 @@ size_t take_swept_interior(const cloud::DepthView& depth, Span<const cloud::Pixe
   const auto u_high = static_cast<float>(settings.max_depth_m);
   // Only pixels whose rays can see the box swept back along the line can pass segment_meets_box().
   const BoxWindow window = swept_box_window(part_box, t.cast<double>(), static_cast<double>(u_high));
-  const PixelRect rect = window_rect(window, rays);
+  const PixelRect rect = window_rect(window, rays, depth.width, depth.height);
   size_t added = 0;
   for (int v = rect.v_begin; v < std::min(rect.v_end, depth.height); ++v) {
     for (int u = rect.u_begin; u < std::min(rect.u_end, depth.width); ++u) {

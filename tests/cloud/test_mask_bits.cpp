@@ -54,6 +54,13 @@ TEST_CASE("pack_mask_bits into too few bytes writes only zeros; unpack_mask_bits
     INFO("pixel " << k);
     CHECK(values[k] == (k < mask.size() && mask[k] != 0 ? 1 : 0));
   }
+  // Every byte value, through the spread table.
+  std::vector<uint8_t> every(256);
+  for (size_t b = 0; b < every.size(); ++b) every[b] = static_cast<uint8_t>(b);
+  std::vector<uint8_t> spread(every.size() * 8, 7);
+  artseg::cloud::unpack_mask_bits(Span<const uint8_t>(every.data(), every.size()),
+                                  Span<uint8_t>(spread.data(), spread.size()));
+  for (size_t k = 0; k < spread.size(); ++k) REQUIRE(spread[k] == ((k / 8) >> (k % 8) & 1u));
   // Fewer values than bits, not a multiple of eight: the first 13 bits.
   std::vector<uint8_t> few(13, 7);
   artseg::cloud::unpack_mask_bits(Span<const uint8_t>(bits.data(), bits.size()), Span<uint8_t>(few.data(), few.size()));

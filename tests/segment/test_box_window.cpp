@@ -77,7 +77,7 @@ TEST_CASE("box window: every pixel whose moved-back point falls in the box has i
     const double z_low = std::max(0.1, centre.z() - 2.0 * half.norm() - 0.4);
     const double z_high = centre.z() + 2.0 * half.norm() + 0.4;
     // The window's rows and columns: a pixel outside them is outside the window.
-    const artseg::segment::PixelRect rect = artseg::segment::window_rect(window, rays);
+    const artseg::segment::PixelRect rect = artseg::segment::window_rect(window, rays, camera.width, camera.height);
     for (size_t pixel = 0; pixel < storage.size(); ++pixel) {
       const bool in_window = window.contains(rays.ray(pixel));
       if (!in_window) ++restricted;
@@ -123,18 +123,21 @@ TEST_CASE("box window: a corner behind or at the camera, or an empty box, restri
   std::vector<artseg::cloud::Vec2f> bounds(artseg::cloud::RayTable::bound_entries(camera));
   artseg::cloud::RayTable plain, bounded;
   plain.build(camera, Span<artseg::cloud::Vec2f>(storage.data(), storage.size()));
-  const artseg::segment::PixelRect whole = artseg::segment::window_rect(in_front, plain);
+  const artseg::segment::PixelRect whole = artseg::segment::window_rect(in_front, plain, camera.width, camera.height);
   CHECK((whole.u_begin == 0 && whole.u_end == camera.width && whole.v_begin == 0 && whole.v_end == camera.height));
   bounded.build(camera, Span<artseg::cloud::Vec2f>(storage.data(), storage.size()),
                 Span<artseg::cloud::Vec2f>(bounds.data(), bounds.size()));
-  CHECK(artseg::segment::window_rect(BoxWindow{}, bounded).u_end == camera.width);
+  CHECK(artseg::segment::window_rect(BoxWindow{}, bounded, camera.width, camera.height).u_end == camera.width);
   // A window off the image: no pixel.
   BoxWindow aside;
   aside.everywhere = false;
   aside.x_low = 50.0f;
   aside.x_high = 51.0f;
-  const artseg::segment::PixelRect none = artseg::segment::window_rect(aside, bounded);
+  const artseg::segment::PixelRect none = artseg::segment::window_rect(aside, bounded, camera.width, camera.height);
   CHECK((none.u_begin == none.u_end || none.v_begin == none.v_end));
+  // A table of another size than the image: the whole image.
+  const artseg::segment::PixelRect other = artseg::segment::window_rect(aside, bounded, camera.width + 1, camera.height);
+  CHECK((other.u_begin == 0 && other.u_end == camera.width + 1 && other.v_begin == 0 && other.v_end == camera.height));
 }
 
 TEST_CASE("swept box window: every pixel whose point, moved along the line, meets the box has its ray in the window") {

@@ -128,6 +128,15 @@ TEST_CASE("connected growth: the block skip gives the plain sweep's mask, bit fo
       const int u1 = std::min(width, u0 + 1 + below(rng, 6)), v1 = std::min(height, v0 + 1 + below(rng, 6));
       for (int v = v0; v < v1; ++v) std::fill(mask.begin() + (v * width + u0), mask.begin() + (v * width + u1), uint8_t{255});
     }
+    // Now and then stray values (neither part nor free: 1, as a pixel found
+    // not to qualify, and 7), which neither sweep takes or grows from.
+    if (trial % 3 == 0) {
+      for (uint8_t& m : mask) {
+        const double r = uni(rng, 0.0, 1.0);
+        if (m == 0 && r < 0.02) m = 1;
+        if (m == 0 && r > 0.98) m = 7;
+      }
+    }
     // A verdict that depends on the pixel alone: most qualify, some do not.
     const uint64_t salt = static_cast<uint64_t>(below(rng, 1 << 20));
     const double keep = uni(rng, 0.5, 1.0);

@@ -115,8 +115,9 @@ struct HoledDoor {
   std::vector<uint8_t> flags;
   std::vector<uint16_t> depth_mm;
   std::vector<PixelLabel> labels;
-  std::vector<artseg::cloud::Vec2f> ray_storage;
+  std::vector<artseg::cloud::Vec2f> ray_storage, bound_storage;
   artseg::cloud::RayTable rays;
+  artseg::cloud::RayTable bounded_rays;  // with row and column bounds, as the estimator's
 
   HoledDoor() {
     for (int i = -40; i <= 40; ++i) {
@@ -138,6 +139,9 @@ struct HoledDoor {
                                 Span<PixelLabel>(labels.data(), labels.size()));
     ray_storage.resize(artseg::cloud::RayTable::entries(camera));
     rays.build(camera, Span<artseg::cloud::Vec2f>(ray_storage.data(), ray_storage.size()));
+    bound_storage.resize(artseg::cloud::RayTable::bound_entries(camera));
+    bounded_rays.build(camera, Span<artseg::cloud::Vec2f>(ray_storage.data(), ray_storage.size()),
+                       Span<artseg::cloud::Vec2f>(bound_storage.data(), bound_storage.size()));
   }
   std::vector<uint8_t> mask(float slide_m, const PartMaskSettings& settings) const {
     std::vector<uint8_t> out(labels.size());
@@ -226,6 +230,14 @@ BothForms both_forms(const HoledDoor& scene, float slide_m, const PartMaskSettin
                                    T_ref_frame, 0.03f, settings, Span<uint8_t>(out.table.data(), out.table.size()),
                                    pixels);
   CHECK(n_direct == n_table);
+  // Over only the rows and columns of the box's window (the estimator's
+  // form): the same mask.
+  std::vector<uint8_t> windowed(scene.labels.size(), 7);
+  const size_t n_windowed = part_mask(view, table, labels, scene.bounded_rays, range, scene.reference.cloud, part,
+                                      box, T_ref_frame, 0.03f, settings,
+                                      Span<uint8_t>(windowed.data(), windowed.size()), pixels);
+  CHECK(n_windowed == n_table);
+  CHECK(windowed == out.table);
   size_t on = 0;
   for (uint8_t m : out.direct) on += m == 255 ? 1u : 0u;
   CHECK(on == n_direct);

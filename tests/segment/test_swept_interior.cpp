@@ -28,8 +28,9 @@ struct OpenDrawer {
   std::vector<uint16_t> reference_mm, frame_mm;
   std::vector<uint8_t> reference_part, part;  // the ground truth
   std::vector<artseg::cloud::PixelLabel> labels;
-  std::vector<artseg::cloud::Vec2f> ray_storage;
+  std::vector<artseg::cloud::Vec2f> ray_storage, bound_storage;
   artseg::cloud::RayTable rays;
+  artseg::cloud::RayTable bounded_rays;  // with row and column bounds, as the estimator's
   artseg::test::OwnedCloud reference;
   std::vector<uint8_t> part_flags;
   Box3f part_box;
@@ -60,6 +61,9 @@ struct OpenDrawer {
                                 Span<artseg::cloud::PixelLabel>(labels.data(), labels.size()));
     ray_storage.resize(artseg::cloud::RayTable::entries(scene.camera));
     rays.build(scene.camera, Span<artseg::cloud::Vec2f>(ray_storage.data(), ray_storage.size()));
+    bound_storage.resize(artseg::cloud::RayTable::bound_entries(scene.camera));
+    bounded_rays.build(scene.camera, Span<artseg::cloud::Vec2f>(ray_storage.data(), ray_storage.size()),
+                       Span<artseg::cloud::Vec2f>(bound_storage.data(), bound_storage.size()));
     // The reference cloud: every pixel's point (all faces seen face the camera).
     for (int v = 0; v < scene.camera.height; ++v) {
       for (int u = 0; u < scene.camera.width; ++u) {
@@ -82,8 +86,18 @@ struct OpenDrawer {
 
   size_t take(std::vector<uint8_t>& mask, const artseg::geometry::Joint& joint,
               const SweptInteriorSettings& settings = SweptInteriorSettings{}) const {
+    // Over the whole image, and over the rows and columns of the swept box's
+    // window only (the estimator's form): the same pixels.
+    std::vector<uint8_t> windowed = mask;
+    const size_t added = take_with(rays, mask, joint, settings);
+    CHECK(take_with(bounded_rays, windowed, joint, settings) == added);
+    CHECK(windowed == mask);
+    return added;
+  }
+  size_t take_with(const artseg::cloud::RayTable& table, std::vector<uint8_t>& mask,
+                   const artseg::geometry::Joint& joint, const SweptInteriorSettings& settings) const {
     return take_swept_interior(view(frame_mm), Span<const artseg::cloud::PixelLabel>(labels.data(), labels.size()),
-                               rays, artseg::cloud::LabelSettings{}, reference.cloud,
+                               table, artseg::cloud::LabelSettings{}, reference.cloud,
                                Span<const uint8_t>(part_flags.data(), part_flags.size()), part_box, joint, settings,
                                Span<uint8_t>(mask.data(), mask.size()));
   }
