@@ -404,6 +404,10 @@ ARTSEG_API size_t artseg_memory_required(const artseg_config_t* config,
 /* Creates an estimator in buffer (at least artseg_memory_required bytes, any
  * alignment; the caller keeps ownership and must keep it alive and untouched
  * until artseg_destroy), or, with buffer NULL, in one allocation of its own.
+ * The estimator first writes most of its memory while the first frames are
+ * pushed: where page faults matter (they cost microseconds each on a virtual
+ * machine), give it a buffer already touched, or one backed by huge pages
+ * (the CLI asks Linux for transparent huge pages: port/app/estimator_memory).
  * config NULL means the defaults. *estimator_out is set on ARTSEG_OK.
  * Errors: ARTSEG_ERR_NULL_ARGUMENT, ARTSEG_ERR_INVALID_CONFIG,
  * ARTSEG_ERR_INVALID_ARGUMENT (camera; also, beyond what

@@ -3,6 +3,7 @@
 #include <memory>
 #include <optional>
 
+#include "app/estimator_memory.hpp"
 #include "app/held_frames.hpp"
 #include "app/posix_clock.hpp"
 #include "io/io_error.hpp"
@@ -70,8 +71,10 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
   // Made before the estimator, so that it outlives it.
   std::unique_ptr<threads::ThreadPool> pool;
   if (options.threads > 1) pool = std::make_unique<threads::ThreadPool>(options.threads);
+  // The estimator's memory (made before it, so that it outlives it).
+  const EstimatorMemory memory(artseg_memory_required(&config, &camera));
   artseg_estimator* raw = nullptr;
-  const artseg_status created = artseg_create(&config, &camera, nullptr, 0, &raw);
+  const artseg_status created = artseg_create(&config, &camera, memory.data(), memory.size(), &raw);
   if (created != ARTSEG_OK) {
     run.result = failure(created, "creating the estimator for this camera and config");
     return run;

@@ -7,7 +7,8 @@ artseg_add_test(test_port_io
   test_mutated_inputs.cpp
   test_recording_perf.cpp
   test_push_order.cpp
-  test_held_frames.cpp)
+  test_held_frames.cpp
+  test_estimator_memory.cpp)
 # OpenCV is linked here only as an oracle (what does OpenCV itself read back?).
 find_package(ArtsegOpenCV REQUIRED)
 target_link_libraries(test_port_io PRIVATE artseg_port ArtsegOpenCV::imgcodecs)
