@@ -42,30 +42,35 @@ BoxWindow hull_window(const Vec3* points_frame, size_t count) {
   return window;
 }
 
+namespace {
+
+// [begin, end) from the first to the last of count bounds (least, greatest)
+// that overlap [low, high]; false when none does.
+template <typename BoundsAt>
+bool overlapping_run(int count, const BoundsAt& bounds_at, float low, float high, int& begin, int& end) {
+  int first = -1, last = -1;
+  for (int k = 0; k < count; ++k) {
+    const cloud::Vec2f& bounds = bounds_at(k);
+    if (!(bounds.x() <= high && bounds.y() >= low)) continue;
+    if (first < 0) first = k;
+    last = k;
+  }
+  begin = first;
+  end = last + 1;
+  return first >= 0;
+}
+
+}  // namespace
+
 PixelRect window_rect(const BoxWindow& window, const cloud::RayTable& rays, int width, int height) {
   PixelRect rect{0, width, 0, height};
   if (window.everywhere || !rays.has_bounds() || rays.width() != width || rays.height() != height) return rect;
-  const auto overlaps = [](const cloud::Vec2f& bounds, float low, float high) {
-    return bounds.x() <= high && bounds.y() >= low;
-  };
-  int first = -1, last = -1;
-  for (int v = 0; v < rays.height(); ++v) {
-    if (!overlaps(rays.row_y_bounds(v), window.y_low, window.y_high)) continue;
-    if (first < 0) first = v;
-    last = v;
+  const auto row = [&rays](int v) -> const cloud::Vec2f& { return rays.row_y_bounds(v); };
+  const auto column = [&rays](int u) -> const cloud::Vec2f& { return rays.column_x_bounds(u); };
+  if (!overlapping_run(height, row, window.y_low, window.y_high, rect.v_begin, rect.v_end) ||
+      !overlapping_run(width, column, window.x_low, window.x_high, rect.u_begin, rect.u_end)) {
+    return PixelRect{};
   }
-  if (first < 0) return PixelRect{};
-  rect.v_begin = first;
-  rect.v_end = last + 1;
-  first = last = -1;
-  for (int u = 0; u < rays.width(); ++u) {
-    if (!overlaps(rays.column_x_bounds(u), window.x_low, window.x_high)) continue;
-    if (first < 0) first = u;
-    last = u;
-  }
-  if (first < 0) return PixelRect{};
-  rect.u_begin = first;
-  rect.u_end = last + 1;
   return rect;
 }
 

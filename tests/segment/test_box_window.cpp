@@ -43,6 +43,15 @@ Vec3 random_vector(std::mt19937_64& rng, double lo, double hi) {
   return Vec3(x, y, z);
 }
 
+// A box of half-sizes in [half_low, half_high) around centre.
+Box3f box_around(std::mt19937_64& rng, const Vec3& centre, double half_low, double half_high, Vec3& half) {
+  half = random_vector(rng, half_low, half_high);
+  Box3f box;
+  box.low = (centre - half).cast<float>();
+  box.high = (centre + half).cast<float>();
+  return box;
+}
+
 }  // namespace
 
 TEST_CASE("box window: every pixel whose moved-back point falls in the box has its ray in the window") {
@@ -60,10 +69,8 @@ TEST_CASE("box window: every pixel whose moved-back point falls in the box has i
     // A box in the reference, in front of the camera, and a frame moved by a
     // turn of up to 40 degrees about a random axis and up to 0.3 m.
     const Vec3 centre = Vec3(uni(rng, -0.8, 0.8), uni(rng, -0.6, 0.6), uni(rng, 0.8, 3.5));
-    const Vec3 half = random_vector(rng, 0.03, 0.5);
-    Box3f box;
-    box.low = (centre - half).cast<float>();
-    box.high = (centre + half).cast<float>();
+    Vec3 half;
+    const Box3f box = box_around(rng, centre, 0.03, 0.5, half);
     RigidMotion T_ref_frame;
     T_ref_frame.rotation =
         artseg::geometry::axis_angle_rotation(random_vector(rng, -1.0, 1.0).normalized(), uni(rng, -0.7, 0.7));
@@ -149,10 +156,8 @@ TEST_CASE("swept box window: every pixel whose point, moved along the line, meet
   size_t met = 0, restricted = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const Vec3 centre = Vec3(uni(rng, -0.6, 0.6), uni(rng, -0.5, 0.5), uni(rng, 1.0, 3.0));
-    const Vec3 half = random_vector(rng, 0.03, 0.3);
-    Box3f box;
-    box.low = (centre - half).cast<float>();
-    box.high = (centre + half).cast<float>();
+    Vec3 half;
+    const Box3f box = box_around(rng, centre, 0.03, 0.3, half);
     const Eigen::Vector3f t = random_vector(rng, -1.0, 1.0).normalized().cast<float>();
     const auto reach_m = static_cast<float>(uni(rng, 0.05, 0.5));
     const BoxWindow window = swept_box_window(box, t.cast<double>(), static_cast<double>(reach_m));
