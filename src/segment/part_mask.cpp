@@ -47,6 +47,7 @@ size_t part_mask_with(const cloud::DepthView& depth, const MetresOf& metres_of, 
                       const cloud::FrameCloud& reference, Span<const uint8_t> part_flags, const Box3f& part_box,
                       const geometry::RigidMotion& T_ref_frame, float tau_m, const PartMaskSettings& settings,
                       Span<uint8_t> mask_out, const ReferencePixels* pixels) {
+  if (depth.width <= 0 || depth.height <= 0) return 0;  // no pixels (nor a size to fill)
   const ReferencePixels none;
   const ReferencePixels& seen = (pixels != nullptr && settings.reference_pixels) ? *pixels : none;
   const auto vote_radius_m = static_cast<float>(settings.vote_radius_factor * static_cast<double>(reference.voxel_m));
