@@ -24,6 +24,7 @@ function(artseg_use_counting_allocator target)
   endif()
 endfunction()
 
+add_subdirectory(util)
 add_subdirectory(geometry)
 add_subdirectory(solve)
 add_subdirectory(api)

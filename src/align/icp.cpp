@@ -7,6 +7,7 @@
 #include "align/alignment_problem.hpp"
 #include "align/depth_edge.hpp"
 #include "cloud/point_pixel.hpp"
+#include "util/gather_shares.hpp"
 
 namespace artseg::align {
 namespace {
@@ -174,10 +175,12 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
     // in the serial order: the pairs of the serial loop, whatever the tasks.
     struct Run {
       size_t first = 0, end = 0;  // jobs
-      size_t offset = 0, share = 0, count = 0;
+      size_t share = 0;           // room from offsets[t]
       bool full = false;
     };
     Run runs[ARTSEG_MAX_TASKS];
+    size_t offsets[ARTSEG_MAX_TASKS] = {};  // run t's share of out, and the pairs it wrote there
+    size_t counts[ARTSEG_MAX_TASKS] = {};
     size_t job = 0, queries_before = 0;
     for (uint32_t t = 0; t < tasks; ++t) {
       Run& run = runs[t];
@@ -196,33 +199,24 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
       size_t queries = 0;
       for (size_t j = run.first; j < run.end; ++j) queries += jobs[j].queries;
       const size_t next = queries_so_far + queries;
-      run.offset = room_for_all ? queries_so_far : static_cast<size_t>(
+      offsets[t] = room_for_all ? queries_so_far : static_cast<size_t>(
           static_cast<double>(out.size()) * static_cast<double>(queries_so_far) / static_cast<double>(total_queries));
       const size_t next_offset = room_for_all ? next : static_cast<size_t>(
           static_cast<double>(out.size()) * static_cast<double>(next) / static_cast<double>(total_queries));
-      run.share = (t + 1 == tasks && !room_for_all ? out.size() : std::min(next_offset, out.size())) - run.offset;
+      run.share = (t + 1 == tasks && !room_for_all ? out.size() : std::min(next_offset, out.size())) - offsets[t];
       queries_so_far = next;
     }
     auto task = [&](uint32_t t) {
       Run& run = runs[t];
-      run.count = pair_jobs(in, jobs, run.first, run.end, Span<Correspondence>(out.data() + run.offset, run.share),
+      counts[t] = pair_jobs(in, jobs, run.first, run.end, Span<Correspondence>(out.data() + offsets[t], run.share),
                             &run.full);
     };
     parallel.for_each(tasks, task);
     bool any_full = false;
     for (uint32_t t = 0; t < tasks; ++t) any_full = any_full || runs[t].full;
     if (!any_full) {
-      size_t count = runs[0].count;  // runs[0].offset is 0
-      for (uint32_t t = 1; t < tasks; ++t) {
-        const Run& run = runs[t];
-        // Left or in place: count <= the shares before = run.offset.
-        if (count != run.offset) {
-          std::copy(out.data() + run.offset, out.data() + run.offset + run.count, out.data() + count);
-        }
-        count += run.count;
-      }
       if (gathered != nullptr) *gathered = true;
-      return count;
+      return gather_shares(out, Span<const size_t>(offsets, tasks), Span<const size_t>(counts, tasks));
     }
     // A share filled up: the serial loop decides what fits (and the truncation).
   }
@@ -230,16 +224,16 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
 }
 
 IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
-                       const IcpSchedule& schedule, Span<Correspondence> pair_buffer) {
+                       const IcpSchedule& schedule, Span<Correspondence> pair_buffer, const ParallelFor& parallel) {
   IcpReport report;
   const JointEstimate start = estimate;
-  continue_alignment(frames, estimate, schedule, pair_buffer, 0, schedule.outer_iterations, report, &start);
+  continue_alignment(frames, estimate, schedule, pair_buffer, 0, schedule.outer_iterations, report, &start, parallel);
   return report;
 }
 
 void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, const IcpSchedule& schedule,
                         Span<Correspondence> pair_buffer, int first, int end, IcpReport& report,
-                        const JointEstimate* visibility_estimate) {
+                        const JointEstimate* visibility_estimate, const ParallelFor& parallel) {
   const solve::RobustLoss losses[2] = {solve::RobustLoss::cauchy(schedule.loss_scale_m),
                                        solve::RobustLoss::cauchy(schedule.loss_scale_m)};
   solve::LmOptions options;
@@ -254,7 +248,7 @@ void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, 
     const size_t count = associate(frames, estimate, all_pairs, gate_at(schedule, iteration),
                                    static_cast<float>(schedule.hand_weight_c_m),
                                    schedule.point_to_plane, pair_buffer, &truncated, visibility_estimate,
-                                   schedule.hidden_margin_m, schedule.depth_edge_jump_m, schedule.parallel);
+                                   schedule.hidden_margin_m, schedule.depth_edge_jump_m, parallel);
     report.pairs_truncated = report.pairs_truncated || truncated;
     report.pair_count = count;
     ++report.outer_iterations;

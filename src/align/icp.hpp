@@ -72,9 +72,6 @@ struct IcpSchedule {
   // face-normal hold the rule tilted drawer_shallow_desk (3.70 -> 9.42 deg on
   // take 0): the two belong together.
   double depth_edge_jump_m = 0.05;
-  // The platform's parallel-for for the association (none: serial); the
-  // pairs are the same either way (associate).
-  ParallelFor parallel;
 };
 
 struct IcpReport {
@@ -122,8 +119,11 @@ size_t associate(Span<const AlignFrame> frames, const JointEstimate& estimate, b
 
 // Runs the schedule from the estimate in place. pair_buffer bounds the pairs.
 // The visibility of the pairs is judged under the estimate it starts from.
+// parallel: the platform's parallel-for for the association (none: serial);
+// the pairs, and so the estimate, are the same either way (associate).
 IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
-                       const IcpSchedule& schedule, Span<Correspondence> pair_buffer);
+                       const IcpSchedule& schedule, Span<Correspondence> pair_buffer,
+                       const ParallelFor& parallel = ParallelFor{});
 
 // Runs outer iterations [first, end) of the schedule, continuing `report`
 // (nothing once it ran out of pairs), the visibility of the pairs judged under
@@ -131,6 +131,6 @@ IcpReport align_frames(Span<const AlignFrame> frames, JointEstimate& estimate,
 // what align_frames gives for n iterations, given the estimate it started from.
 void continue_alignment(Span<const AlignFrame> frames, JointEstimate& estimate, const IcpSchedule& schedule,
                         Span<Correspondence> pair_buffer, int first, int end, IcpReport& report,
-                        const JointEstimate* visibility_estimate);
+                        const JointEstimate* visibility_estimate, const ParallelFor& parallel = ParallelFor{});
 
 }  // namespace artseg::align

@@ -356,7 +356,7 @@ size_t Estimator::segment_pass(const segment::CandidateSettings& candidates, con
                                                      images.data(), static_cast<size_t>(joint.frame_count))};
   // The clusters' queue is free until select_attached_clusters: the candidates' scratch.
   segment::find_candidates(clouds, joint, candidates, segment_min_state(joint), part_flags_.first(n), visibility,
-                           cluster_queue_.first(n), settings_.icp.parallel);
+                           cluster_queue_.first(n), parallel_);
   return segment::select_attached_clusters(
       background_cloud_, Span<const Eigen::Vector3f>(hands_ref_m.data(), hand_count), settings_.clusters,
       segment::ClusterScratch{cluster_of_, cluster_queue_}, part_flags_.first(n));
@@ -475,7 +475,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
   const int decide_at =
       settings_.icp.local_iterations > 0 ? std::min(settings_.icp.local_iterations, outer) : outer;
   align::IcpReport report;
-  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, 0, decide_at, report, &hand_joint);
+  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, 0, decide_at, report, &hand_joint, parallel_);
   result.type_confidence = track.type_confidence;
   bool every_frame_masked = true;
   for (int f = 0; f < used_count; ++f) {
@@ -490,7 +490,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     other_start = other_joint;
     align::IcpReport other_report;
     align::continue_alignment(frame_span, other_joint, settings_.icp, pairs_, 0, decide_at, other_report,
-                              &other_start);
+                              &other_start, parallel_);
     const auto mean_cost = [](const align::IcpReport& r) {
       return r.pair_count > 0 ? r.final_cost / static_cast<double>(r.pair_count) : 1e300;
     };
@@ -519,7 +519,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
       result.type_confidence = 0.5 + 0.5 * (1.0 - track.type_confidence);  // overruled
     }
   }
-  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, decide_at, outer, report, pairs_seen_under);
+  align::continue_alignment(frame_span, joint, settings_.icp, pairs_, decide_at, outer, report, pairs_seen_under, parallel_);
   result.iterations += static_cast<uint32_t>(report.lm_iterations);
   result.timing.alignment_ms = elapsed_ms(clock_, stage_start);
   if (report.pair_count == 0) return ARTSEG_ERR_NOT_CONVERGED;
@@ -560,7 +560,7 @@ artseg_status Estimator::run_pipeline(artseg_result_t& result) {
     const align::IcpReport refined = refine::refine_joint(
         cloud_span, Span<const uint8_t>(refine_flags_.data(), n),
         Span<const refine::FrameHand>(hands.data(), static_cast<size_t>(frame_count)), settings_.refine, joint,
-        pairs_, views);
+        pairs_, views, parallel_);
     result.iterations += static_cast<uint32_t>(refined.lm_iterations);
     if (refined.pair_count > 0) {
       last_lm = refined.last;

@@ -23,6 +23,7 @@
 #include "track/hand_gate.hpp"
 #include "track/hand_track.hpp"
 #include "util/arena.hpp"
+#include "util/parallel_for.hpp"
 
 namespace artseg::pipeline {
 
@@ -45,10 +46,7 @@ class Estimator {
   void set_clock(Clock clock) { clock_ = clock; }
   // The platform's parallel-for for the searches of the alignment, the
   // candidates and the refinement (each gives what it gives serially).
-  void set_parallel_for(ParallelFor parallel) {
-    settings_.icp.parallel = parallel;
-    settings_.refine.parallel = parallel;
-  }
+  void set_parallel_for(ParallelFor parallel) { parallel_ = parallel; }
 
   artseg_status set_background(const uint16_t* depth, size_t stride_px);
   artseg_status push_frame(const uint16_t* depth, size_t stride_px, const float* keypoints_uvc,
@@ -111,6 +109,7 @@ class Estimator {
   void fill_states(const align::JointEstimate& joint);
 
   EstimatorSettings settings_;
+  ParallelFor parallel_;  // none until set_parallel_for: every stage serial
   geometry::PinholeCamera camera_;
   double depth_unit_m_ = 0.001;
   Arena arena_;

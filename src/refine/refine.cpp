@@ -1,12 +1,13 @@
 #include "refine/refine.hpp"
 
-#include "align/alignment_problem.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
+
+#include "align/alignment_problem.hpp"
+#include "util/gather_shares.hpp"
 
 namespace artseg::refine {
 namespace {
@@ -48,7 +49,8 @@ struct PairSink {
 // (with views and a revolute joint: checked, and with its projective pair; see refine.hpp).
 size_t geometric_pairs(Span<const cloud::FrameCloud* const> frames, Span<const uint8_t> part_flags,
                        const align::JointEstimate& estimate, double gate_m, const RefineSettings& settings,
-                       const segment::Visibility& views, Span<align::Correspondence> out, bool* truncated) {
+                       const segment::Visibility& views, Span<align::Correspondence> out, bool* truncated,
+                       const ParallelFor& parallel) {
   const cloud::FrameCloud& reference = *frames[0];
   size_t segmented = 0;
   for (size_t k = 0; k < reference.count; ++k) segmented += part_flags[k] != 0 ? 1u : 0u;
@@ -118,28 +120,23 @@ size_t geometric_pairs(Span<const cloud::FrameCloud* const> frames, Span<const u
     if (jobs == frame_of.size()) listed = false;
     else frame_of[jobs++] = f;
   }
-  const auto tasks = static_cast<uint32_t>(std::min<size_t>(settings.parallel.tasks(), jobs));
+  const auto tasks = static_cast<uint32_t>(std::min<size_t>(parallel.tasks(), jobs));
   if (!listed || tasks <= 1 || per_frame * jobs > out.size()) return serial();
+  std::array<size_t, align::kMaxAlignFrames> offsets{};  // frame j's share of out, and its pairs there
   std::array<size_t, align::kMaxAlignFrames> counts{};
+  for (size_t j = 0; j < jobs; ++j) offsets[j] = per_frame * j;
   // Task t takes frames t, t + tasks, ...: a frame's cost follows its state
   // (how much of the part faces the camera), which grows along the stream.
   auto task = [&](uint32_t t) {
     for (size_t j = t; j < jobs; j += tasks) {
       bool cut = false;
-      PairSink sink{Span<align::Correspondence>(out.data() + per_frame * j, per_frame), 0, &cut};
+      PairSink sink{Span<align::Correspondence>(out.data() + offsets[j], per_frame), 0, &cut};
       frame_pairs(frame_of[j], sink);  // a share holds its bound: never full
       counts[j] = sink.count;
     }
   };
-  settings.parallel.for_each(tasks, task);
-  size_t count = 0;
-  for (size_t j = 0; j < jobs; ++j) {
-    if (count != per_frame * j) {
-      std::copy(out.data() + per_frame * j, out.data() + per_frame * j + counts[j], out.data() + count);
-    }
-    count += counts[j];
-  }
-  return count;
+  parallel.for_each(tasks, task);
+  return gather_shares(out, Span<const size_t>(offsets.data(), jobs), Span<const size_t>(counts.data(), jobs));
 }
 
 }  // namespace
@@ -263,7 +260,7 @@ size_t hand_pairs(Span<const FrameHand> hands, double lambda, Span<align::Corres
 align::IcpReport refine_joint(Span<const cloud::FrameCloud* const> frames, Span<const uint8_t> part_flags,
                               Span<const FrameHand> hands, const RefineSettings& settings,
                               align::JointEstimate& estimate, Span<align::Correspondence> pair_buffer,
-                              const segment::Visibility& views) {
+                              const segment::Visibility& views, const ParallelFor& parallel) {
   align::IcpReport report;
   const solve::RobustLoss losses[2] = {solve::RobustLoss::cauchy(settings.geo_loss_scale_m),
                                        solve::RobustLoss::cauchy(settings.hand_loss_scale_m)};
@@ -285,7 +282,7 @@ align::IcpReport refine_joint(Span<const cloud::FrameCloud* const> frames, Span<
   for (int iteration = 0; iteration < settings.iterations; ++iteration) {
     bool truncated = false;
     const size_t geo_count = geometric_pairs(frames, part_flags, estimate, align::gate_at(gates, iteration),
-                                             settings, views, geometric, &truncated);
+                                             settings, views, geometric, &truncated, parallel);
     report.pairs_truncated = report.pairs_truncated || truncated;
     report.pair_count = hand_count + geo_count;
     ++report.outer_iterations;

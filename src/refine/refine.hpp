@@ -81,9 +81,6 @@ struct RefineSettings {
   // it (the edges' and corners' normals, tilted by the depth's mixed pixels,
   // left out: with them the drawers' fronts came out 1-4 deg off).
   double face_normal_trim_dot = 0.99;  // cos 8 deg
-  // The platform's parallel-for for the geometric pairs' search (none:
-  // serial); the pairs are the same either way.
-  ParallelFor parallel;
 };
 
 // The hand of one alignment frame (frame 0, the background, has none).
@@ -134,6 +131,7 @@ size_t hand_pairs(Span<const FrameHand> hands, double lambda, Span<align::Corres
 align::IcpReport refine_joint(Span<const cloud::FrameCloud* const> frames, Span<const uint8_t> part_flags,
                               Span<const FrameHand> hands, const RefineSettings& settings,
                               align::JointEstimate& estimate, Span<align::Correspondence> pair_buffer,
-                              const segment::Visibility& views = segment::Visibility{});
+                              const segment::Visibility& views = segment::Visibility{},
+                              const ParallelFor& parallel = ParallelFor{});
 
 }  // namespace artseg::refine

@@ -290,13 +290,13 @@ TEST_CASE("the refinement through a parallel-for gives bitwise its serial estima
     JointEstimate e = drawer.tilted_start(10.0);
     RefineSettings settings;
     settings.point_to_plane = true;
-    settings.parallel = parallel;
     std::vector<artseg::align::Correspondence> buffer(buffer_pairs);
     const artseg::align::IcpReport report =
         refine_joint(Span<const artseg::cloud::FrameCloud* const>(drawer.views.data(), drawer.views.size()),
                      Span<const uint8_t>(drawer.flags.data(), drawer.flags.size()),
                      Span<const FrameHand>(drawer.hands.data(), drawer.hands.size()), settings, e,
-                     Span<artseg::align::Correspondence>(buffer.data(), buffer.size()));
+                     Span<artseg::align::Correspondence>(buffer.data(), buffer.size()), artseg::segment::Visibility{},
+                     parallel);
     return std::make_pair(e, report);
   };
   // 100,000 pairs hold every frame's bound; 3,000 do not (the serial loop, truncated).

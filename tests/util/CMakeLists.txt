@@ -1,0 +1,1 @@
+artseg_add_test(test_util test_gather_shares.cpp)
