@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "api/result_bytes.hpp"
 #include "app/run_estimate.hpp"
 #include "bench/core_run.hpp"
 #include "bench/cpu_clock.hpp"
@@ -12,33 +13,16 @@
 namespace artseg::bench {
 namespace {
 
-// The result's fields, timing aside, as bytes (field by field: no padding).
-std::vector<unsigned char> result_bytes(const artseg_result_t& r) {
-  std::vector<unsigned char> out;
-  const auto append = [&out](const auto& field) {
-    const auto* p = reinterpret_cast<const unsigned char*>(&field);
-    out.insert(out.end(), p, p + sizeof field);
-  };
-  append(r.type);
-  append(r.type_confidence);
-  append(r.axis_direction);
-  append(r.axis_point);
-  append(r.range);
-  append(r.residual_m);
-  append(r.iterations);
-  append(r.direction_uncertainty_deg);
-  append(r.point_uncertainty_m);
-  append(r.frames_used);
-  append(r.frames_used_index);
-  append(r.segmented_points);
-  return out;
-}
-
 ThreadFigures measure_threads(const LoadedWorkload& workload, const MeasureOptions& options) {
   ThreadFigures fig;
   fig.threads = options.threads;
-  std::vector<double> estimate_1, estimate_n, alignment_1, alignment_n, segmentation_1, segmentation_n,
-      refinement_1, refinement_n;
+  std::map<std::string, std::vector<double>> samples_1, samples_n;
+  const auto add = [](std::map<std::string, std::vector<double>>& samples, const CoreRun& run) {
+    samples["estimate"].push_back(run.estimate_ms);
+    samples["alignment"].push_back(run.result.timing.alignment_ms);
+    samples["segmentation"].push_back(run.result.timing.segmentation_ms);
+    samples["refinement"].push_back(run.result.timing.refinement_ms);
+  };
   CoreRunOptions one;
   one.wall_clock = true;
   one.masks = false;
@@ -47,26 +31,18 @@ ThreadFigures measure_threads(const LoadedWorkload& workload, const MeasureOptio
   for (int rep = 0; rep < options.repetitions; ++rep) {
     const CoreRun a = run_core(workload, one);
     const CoreRun b = run_core(workload, many);
-    estimate_1.push_back(a.estimate_ms);
-    estimate_n.push_back(b.estimate_ms);
-    alignment_1.push_back(a.result.timing.alignment_ms);
-    alignment_n.push_back(b.result.timing.alignment_ms);
-    segmentation_1.push_back(a.result.timing.segmentation_ms);
-    segmentation_n.push_back(b.result.timing.segmentation_ms);
-    refinement_1.push_back(a.result.timing.refinement_ms);
-    refinement_n.push_back(b.result.timing.refinement_ms);
-    fig.identical = fig.identical && a.status == b.status && result_bytes(a.result) == result_bytes(b.result);
+    add(samples_1, a);
+    add(samples_n, b);
+    fig.identical = fig.identical && a.status == b.status && api::result_bytes(a.result) == api::result_bytes(b.result);
   }
-  fig.estimate_1 = summarize(estimate_1);
-  fig.estimate_n = summarize(estimate_n);
-  fig.alignment_1 = summarize(alignment_1);
-  fig.alignment_n = summarize(alignment_n);
-  fig.segmentation_1 = summarize(segmentation_1);
-  fig.segmentation_n = summarize(segmentation_n);
-  fig.refinement_1 = summarize(refinement_1);
-  fig.refinement_n = summarize(refinement_n);
-  if (fig.estimate_n.median > 0.0) fig.speedup_estimate = fig.estimate_1.median / fig.estimate_n.median;
-  if (fig.alignment_n.median > 0.0) fig.speedup_alignment = fig.alignment_1.median / fig.alignment_n.median;
+  for (auto& [name, values] : samples_1) fig.wall_ms_1[name] = summarize(values);
+  for (auto& [name, values] : samples_n) fig.wall_ms_n[name] = summarize(values);
+  const auto speedup = [&fig](const std::string& name) {
+    const double n = fig.wall_ms_n[name].median;
+    return n > 0.0 ? fig.wall_ms_1[name].median / n : 0.0;
+  };
+  fig.speedup_estimate = speedup("estimate");
+  fig.speedup_alignment = speedup("alignment");
   return fig;
 }
 

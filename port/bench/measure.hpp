@@ -24,9 +24,9 @@ struct MeasureOptions {
 // The estimate on the wall clock, one thread against MeasureOptions::threads.
 struct ThreadFigures {
   uint32_t threads = 1;
-  Summary estimate_1, estimate_n;    // wall ms
-  Summary alignment_1, alignment_n;  // wall ms (the C API's timing), and the two stages after it
-  Summary segmentation_1, segmentation_n, refinement_1, refinement_n;
+  // Wall ms on 1 and on n threads, by stage: "estimate" (the whole call) and
+  // "alignment", "segmentation", "refinement" (the C API's timing).
+  std::map<std::string, Summary> wall_ms_1, wall_ms_n;
   double speedup_estimate = 0.0, speedup_alignment = 0.0;  // medians, 1 thread / n threads
   bool identical = true;  // every result field (timing aside) the same bytes
 };

@@ -78,13 +78,15 @@ std::string format_table(const std::vector<WorkloadFigures>& figures, int repeti
     }
     const ThreadFigures& t = f.thread_figures;
     if (t.threads > 1) {
+      const auto one = [&t](const char* stage) { return t.wall_ms_1.at(stage); };
+      const auto many = [&t](const char* stage) { return t.wall_ms_n.at(stage); };
       out += line("  wall ms, search on 1 / %u threads: estimate %s / %s = %.2fx, alignment %s / %s = %.2fx; "
                   "results %s",
-                  t.threads, spread(t.estimate_1).c_str(), spread(t.estimate_n).c_str(), t.speedup_estimate,
-                  spread(t.alignment_1).c_str(), spread(t.alignment_n).c_str(), t.speedup_alignment,
+                  t.threads, spread(one("estimate")).c_str(), spread(many("estimate")).c_str(), t.speedup_estimate,
+                  spread(one("alignment")).c_str(), spread(many("alignment")).c_str(), t.speedup_alignment,
                   t.identical ? "identical" : "DIFFERENT");
-      out += line("    segmentation %.2f / %.2f, refinement %.2f / %.2f (medians)", t.segmentation_1.median,
-                  t.segmentation_n.median, t.refinement_1.median, t.refinement_n.median);
+      out += line("    segmentation %.2f / %.2f, refinement %.2f / %.2f (medians)", one("segmentation").median,
+                  many("segmentation").median, one("refinement").median, many("refinement").median);
     }
     out += line("  memory_required %.1f MB; allocations: push_frame %llu (all pushes), estimate %llu",
                 static_cast<double>(f.memory_required) / kMb, static_cast<unsigned long long>(f.push_allocations),
@@ -152,17 +154,11 @@ nlohmann::json figures_json(const std::vector<WorkloadFigures>& figures, const s
     const ThreadFigures& t = f.thread_figures;
     if (t.threads > 1) {
       w["threads"] = {{"threads", t.threads},
-                      {"estimate_wall_ms_1", summary_json(t.estimate_1)},
-                      {"estimate_wall_ms_n", summary_json(t.estimate_n)},
-                      {"alignment_wall_ms_1", summary_json(t.alignment_1)},
-                      {"alignment_wall_ms_n", summary_json(t.alignment_n)},
-                      {"segmentation_wall_ms_1", summary_json(t.segmentation_1)},
-                      {"segmentation_wall_ms_n", summary_json(t.segmentation_n)},
-                      {"refinement_wall_ms_1", summary_json(t.refinement_1)},
-                      {"refinement_wall_ms_n", summary_json(t.refinement_n)},
                       {"speedup_estimate", t.speedup_estimate},
                       {"speedup_alignment", t.speedup_alignment},
                       {"identical", t.identical}};
+      for (const auto& [stage, summary] : t.wall_ms_1) w["threads"][stage + "_wall_ms_1"] = summary_json(summary);
+      for (const auto& [stage, summary] : t.wall_ms_n) w["threads"][stage + "_wall_ms_n"] = summary_json(summary);
     }
     w["memory"] = {{"memory_required_bytes", f.memory_required},
                    {"heap_peak_in_process_bytes", f.heap_peak_in_process},

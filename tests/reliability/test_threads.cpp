@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "api/result_bytes.hpp"
 #include "artseg/artseg.h"
 #include "support/mini_scene.hpp"
 #include "support/reversed_tasks.hpp"
@@ -56,30 +57,8 @@ struct Outcome {
   std::vector<unsigned char> fit_bytes;
 };
 
-template <typename T>
-void append(std::vector<unsigned char>& out, const T& value) {
-  const auto* p = reinterpret_cast<const unsigned char*>(&value);
-  out.insert(out.end(), p, p + sizeof value);
-}
-
-// The fields, byte for byte, one after the other.
-template <typename... Fields>
-std::vector<unsigned char> bytes_of_fields(const Fields&... fields) {
-  std::vector<unsigned char> out;
-  (append(out, fields), ...);
-  return out;
-}
-
-std::vector<unsigned char> bytes_of(const artseg_result_t& r) {
-  return bytes_of_fields(r.type, r.type_confidence, r.axis_direction, r.axis_point, r.range, r.residual_m,
-                         r.iterations, r.direction_uncertainty_deg, r.point_uncertainty_m, r.frames_used,
-                         r.frames_used_index, r.segmented_points);
-}
-
-std::vector<unsigned char> bytes_of(const artseg_track_fit_t& f) {
-  return bytes_of_fields(f.type, f.type_confidence, f.axis_direction, f.axis_point, f.radius_m, f.swept_angle_rad,
-                         f.inlier_count, f.rms_residual_m);
-}
+using artseg::api::result_bytes;
+using artseg::api::track_fit_bytes;
 
 // One whole run; no Catch2 macros here (they are not thread-safe): failures
 // come back in the outcome.
@@ -107,7 +86,7 @@ Outcome run(const Inputs& in, const Parallel& parallel = Parallel{}) {
   if (status == ARTSEG_OK) status = artseg_estimate(e, &result);
   out.status = status;
   if (status == ARTSEG_OK) {
-    out.result_bytes = bytes_of(result);
+    out.result_bytes = result_bytes(result);
     std::vector<uint8_t> mask(w * in.camera.height);
     for (size_t k = 0; k < in.depth.size(); ++k) {
       double state = 0.0;
@@ -125,7 +104,7 @@ Outcome run(const Inputs& in, const Parallel& parallel = Parallel{}) {
   if (artseg_config_validate(&config, message, sizeof message) != ARTSEG_OK) out.fit_status = ARTSEG_ERR_INTERNAL;
   artseg_track_fit_t fit;
   out.fit_status = artseg_fit_track(&config, in.hand_track_xyz.data(), in.keypoints.size(), nullptr, &fit);
-  out.fit_bytes = bytes_of(fit);
+  out.fit_bytes = track_fit_bytes(fit);
   return out;
 }
 
@@ -188,7 +167,7 @@ TEST_CASE("two estimators on two threads at once: bitwise the results of one at 
     artseg_result_t result;
     std::thread([&] { status = artseg_estimate(e, &result); }).join();
     REQUIRE(status == ARTSEG_OK);
-    CHECK(bytes_of(result) == door_alone.result_bytes);
+    CHECK(result_bytes(result) == door_alone.result_bytes);
     artseg_destroy(e);
   }
 }
