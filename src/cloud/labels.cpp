@@ -9,6 +9,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "cloud/depth_blocks.hpp"
 #include "cloud/depth_noise.hpp"
 #include "cloud/depth_table.hpp"
 #include "cloud/mask_bits.hpp"
@@ -202,9 +203,13 @@ void label_pixels(const DepthView& frame, const DepthView& background, const Mas
 
 void label_pixels(const DepthView& frame, const DepthView& background, const MaskView& person,
                   const DepthTable& table, const LabelSettings& settings, Span<uint8_t> scratch,
-                  Span<PixelLabel> labels_out) {
+                  Span<PixelLabel> labels_out, const DepthBlocks* background_blocks) {
   const int w = frame.width;
   const int h = frame.height;
+  const DepthBlocks* blocks =
+      background_blocks != nullptr && background_blocks->covers(w, h) && settings.static_search_px >= 0
+          ? background_blocks
+          : nullptr;
   const auto width = static_cast<size_t>(w);
   const size_t pixels = width * static_cast<size_t>(h);
   const bool have_person = person.present();
@@ -241,11 +246,13 @@ void label_pixels(const DepthView& frame, const DepthView& background, const Mas
               const float z_near = table.metres(background.at(x, y));
               return z_near > 0.0f && std::abs(z - z_near) <= bound_m;
             };
+            const int x0 = std::max(0, u - r), x1 = std::min(w - 1, u + r);
+            const int y0 = std::max(0, v - r), y1 = std::min(h - 1, v + r);
             if (near(u, v)) {
               label = PixelLabel::kStatic;
-            } else {
-              for (int y = std::max(0, v - r); y <= std::min(h - 1, v + r) && label == PixelLabel::kDynamic; ++y) {
-                for (int x = std::max(0, u - r); x <= std::min(w - 1, u + r); ++x) {
+            } else if (blocks == nullptr || blocks->range_of(x0, y0, x1, y1).may_hold(z, bound_m)) {
+              for (int y = y0; y <= y1 && label == PixelLabel::kDynamic; ++y) {
+                for (int x = x0; x <= x1; ++x) {
                   if (near(x, y)) {
                     label = PixelLabel::kStatic;
                     break;

@@ -38,11 +38,15 @@ void label_pixels(const DepthView& frame, const DepthView& background, const Mas
                   Span<PixelLabel> labels_out);
 
 class DepthTable;
+class DepthBlocks;
 // The same labels, bit for bit, with both images' counts converted by a table
 // built for their unit_m and settings' range (the push path's form).
+// background_blocks (depth_blocks.hpp), when built from this background with
+// this table, lets a search window whose blocks hold no matching depth be
+// skipped (the same labels again); nullptr or blocks of another size: none.
 void label_pixels(const DepthView& frame, const DepthView& background, const MaskView& person,
                   const DepthTable& table, const LabelSettings& settings, Span<uint8_t> scratch,
-                  Span<PixelLabel> labels_out);
+                  Span<PixelLabel> labels_out, const DepthBlocks* background_blocks = nullptr);
 
 // label_pixels' output with the person mask from its output without one (of
 // the same frame, in labels): a labelled pixel (not invalid) under the grown

@@ -122,6 +122,7 @@ void Estimator::layout(Arena& arena) {
   ray_bounds_storage_ = arena.allocate<cloud::Vec2f>(cloud::RayTable::bound_entries(camera_));
   depth_table_storage_ = arena.allocate<float>(cloud::DepthTable::kEntries);
   background_depth_ = arena.allocate<uint16_t>(pixels);
+  background_block_storage_ = arena.allocate<cloud::DepthRange>(cloud::DepthBlocks::entries(camera_.width, camera_.height));
   // The background is where the part is segmented: it gets more points.
   const size_t background_capacity = settings_.background_capacity_factor * capacity;
   background_cloud_.reserve(arena, background_capacity);
@@ -168,6 +169,8 @@ artseg_status Estimator::set_background(const uint16_t* depth, size_t stride_px)
     std::memcpy(background_depth_.data() + static_cast<size_t>(v) * static_cast<size_t>(camera_.width),
                 depth + static_cast<size_t>(v) * stride_px, static_cast<size_t>(camera_.width) * sizeof(uint16_t));
   }
+  background_blocks_.build(view_of(background_depth_.data(), static_cast<size_t>(camera_.width)), depth_table_,
+                           background_block_storage_);
   background_set_ = true;
   background_cloud_built_ = false;
   policy_ = buffer::CoveragePolicy(settings_.max_frames);
@@ -210,7 +213,8 @@ void Estimator::build_cloud(const cloud::DepthView& depth, const cloud::MaskView
     const Span<uint8_t> temp(reinterpret_cast<uint8_t*>(voxels_.samples.data()), pixel_count());
     cloud::add_person_labels(person, settings_.cloud.labels, temp, pixel_scratch_, labels_);
   } else {
-    cloud::label_pixels(depth, background, person, depth_table_, settings_.cloud.labels, pixel_scratch_, labels_);
+    cloud::label_pixels(depth, background, person, depth_table_, settings_.cloud.labels, pixel_scratch_, labels_,
+                        &background_blocks_);
   }
   push_timing_.push_labels_ms += elapsed_ms(clock_, start);
   const double cloud_start = clock_.now();
@@ -225,7 +229,7 @@ cloud::MaskView Estimator::person_proxy_of(const cloud::DepthView& depth, const 
   // then only adds the person's): push_labels_ms counts them.
   const double start = clock_.now();
   cloud::label_pixels(depth, background, cloud::MaskView{}, depth_table_, settings_.cloud.labels, pixel_scratch_,
-                      labels_);
+                      labels_, &background_blocks_);
   const track::PersonProxyInput input{depth, background,
                                       Span<const cloud::PixelLabel>(labels_.data(), labels_.size()), &rays_,
                                       &depth_table_};
@@ -740,7 +744,7 @@ artseg_status Estimator::mask_from_depth(const uint16_t* depth, size_t stride_px
   const cloud::DepthView view = view_of(depth, stride_px);
   const cloud::DepthView background = view_of(background_depth_.data(), static_cast<size_t>(camera_.width));
   cloud::label_pixels(view, background, cloud::MaskView{person_mask, camera_.width, camera_.height, mask_stride},
-                      depth_table_, settings_.cloud.labels, pixel_scratch_, labels_);
+                      depth_table_, settings_.cloud.labels, pixel_scratch_, labels_, &background_blocks_);
   // The state the mask is drawn at: the reported one, or one the frame's
   // depth agrees with clearly better (mask_state.hpp).
   const Span<const cloud::PixelLabel> labels(labels_.data(), labels_.size());

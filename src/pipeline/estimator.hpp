@@ -12,6 +12,7 @@
 #include "artseg/artseg.h"
 #include "align/joint_estimate.hpp"
 #include "buffer/coverage_policy.hpp"
+#include "cloud/depth_blocks.hpp"
 #include "cloud/depth_table.hpp"
 #include "cloud/frame_cloud.hpp"
 #include "cloud/ray_table.hpp"
@@ -122,6 +123,9 @@ class Estimator {
   cloud::DepthTable depth_table_;  // count -> metres of depth_unit_m_ and settings_.cloud.labels
   // Background.
   Span<uint16_t> background_depth_;
+  // The background's depth range per block: label_pixels' window searches.
+  Span<cloud::DepthRange> background_block_storage_;
+  cloud::DepthBlocks background_blocks_;
   cloud::FrameCloud background_cloud_;
   bool background_set_ = false;
   bool background_cloud_built_ = false;

@@ -1,1 +1,1 @@
-artseg_add_test(test_cloud test_kd_tree.cpp test_labels_normals.cpp test_frame_cloud.cpp test_frame_cloud_exact.cpp test_mask_bits.cpp)
+artseg_add_test(test_cloud test_depth_blocks.cpp test_kd_tree.cpp test_labels_normals.cpp test_frame_cloud.cpp test_frame_cloud_exact.cpp test_mask_bits.cpp)

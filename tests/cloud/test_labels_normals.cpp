@@ -4,6 +4,7 @@
 #include <random>
 #include <vector>
 
+#include "cloud/depth_blocks.hpp"
 #include "cloud/depth_noise.hpp"
 #include "cloud/depth_table.hpp"
 #include "cloud/labels.hpp"
@@ -209,6 +210,14 @@ TEST_CASE("table labels equal the direct labels at every depth difference around
       label_pixels(frame_view, background_view, mask, table, settings, Span<uint8_t>(scratch.data(), pixels),
                    Span<PixelLabel>(fast.data(), pixels));
       CHECK(direct == fast);
+      // With the background's blocks (depth_blocks.hpp): the same labels at the thresholds' edges.
+      std::vector<DepthRange> block_storage(DepthBlocks::entries(kCols, kRows));
+      DepthBlocks blocks;
+      blocks.build(background_view, table, Span<DepthRange>(block_storage.data(), block_storage.size()));
+      std::vector<PixelLabel> blocked(pixels);
+      label_pixels(frame_view, background_view, mask, table, settings, Span<uint8_t>(scratch.data(), pixels),
+                   Span<PixelLabel>(blocked.data(), pixels), &blocks);
+      CHECK(direct == blocked);
       size_t statics = 0, dynamic = 0;  // on the grid of compared pixels: both sides of the thresholds are met
       for (int v = 0; v < kRows; v += 3) {
         for (int u = 0; u < kCols; u += 3) {

@@ -6,27 +6,29 @@
 #include <random>
 #include <vector>
 
+#include "support/random.hpp"
 #include "util/gather_shares.hpp"
 
 namespace {
 
 using artseg::Span;
+using artseg::test::UniformInt;
 
 }  // namespace
 
 TEST_CASE("gather_shares: the shares' items in share order, on random layouts") {
-  std::mt19937 random(20261225u);
+  std::mt19937_64 random(20261225u);
   for (int trial = 0; trial < 500; ++trial) {
-    const size_t shares = std::uniform_int_distribution<size_t>(0, 8)(random);
+    const size_t shares = UniformInt<size_t>(0, 8)(random);
     std::vector<size_t> offsets, counts;
-    size_t at = std::uniform_int_distribution<size_t>(0, 3)(random);  // share 0 may start late
+    size_t at = UniformInt<size_t>(0, 3)(random);  // share 0 may start late
     for (size_t k = 0; k < shares; ++k) {
-      const size_t room = std::uniform_int_distribution<size_t>(0, 12)(random);
+      const size_t room = UniformInt<size_t>(0, 12)(random);
       offsets.push_back(at);
-      counts.push_back(room == 0 ? 0 : std::uniform_int_distribution<size_t>(0, room)(random));
+      counts.push_back(room == 0 ? 0 : UniformInt<size_t>(0, room)(random));
       at += room;
     }
-    std::vector<int> out(at + std::uniform_int_distribution<size_t>(0, 3)(random));
+    std::vector<int> out(at + UniformInt<size_t>(0, 3)(random));
     for (size_t k = 0; k < out.size(); ++k) out[k] = -static_cast<int>(k) - 1;  // unwritten slots
     std::vector<int> expected;
     for (size_t k = 0; k < shares; ++k) {
