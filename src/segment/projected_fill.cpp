@@ -3,21 +3,55 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "cloud/depth_noise.hpp"
 
 namespace artseg::segment {
 namespace {
 
-// Mask values while filling: kPredicted marks a pixel the splats cover,
-// kCore one within rim_keep_radius_factor of a part point's projection (never
-// the rim), kDropped a predicted one on the prediction's rim (all end as 255
-// or 0).
+// Mask values while filling (projected_fill.hpp): all end as 255 or 0.
 constexpr uint8_t kPart = 255;
-constexpr uint8_t kPredicted = 2;
-constexpr uint8_t kDropped = 3;
-constexpr uint8_t kCore = 4;
+constexpr uint8_t kPredicted = detail::kFillPredicted;
+constexpr uint8_t kDropped = detail::kFillDropped;
+constexpr uint8_t kCore = detail::kFillCore;
 
 }  // namespace
+
+// Sixteen bytes at a time with SSE2 (the same bytes and count as the byte
+// loop after it, which ends the span).
+size_t detail::settle_fill_marks(Span<uint8_t> mask) {
+  size_t added = 0;
+  size_t k = 0;
+#if defined(__SSE2__)
+  const __m128i predicted = _mm_set1_epi8(static_cast<char>(kPredicted));
+  const __m128i core = _mm_set1_epi8(static_cast<char>(kCore));
+  const __m128i dropped = _mm_set1_epi8(static_cast<char>(kDropped));
+  const __m128i part = _mm_set1_epi8(static_cast<char>(kPart));
+  for (; k + 16 <= mask.size(); k += 16) {
+    auto* at = reinterpret_cast<__m128i*>(mask.data() + k);
+    const __m128i m = _mm_loadu_si128(at);
+    const __m128i to_part = _mm_or_si128(_mm_cmpeq_epi8(m, predicted), _mm_cmpeq_epi8(m, core));
+    const __m128i to_zero = _mm_cmpeq_epi8(m, dropped);
+    const int part_bits = _mm_movemask_epi8(to_part);
+    if ((part_bits | _mm_movemask_epi8(to_zero)) == 0) continue;  // nothing marked here (most of the image)
+    const __m128i kept = _mm_andnot_si128(_mm_or_si128(to_part, to_zero), m);
+    _mm_storeu_si128(at, _mm_or_si128(kept, _mm_and_si128(to_part, part)));
+    for (int bits = part_bits; bits != 0; bits &= bits - 1) ++added;
+  }
+#endif
+  for (; k < mask.size(); ++k) {
+    if (mask[k] == kPredicted || mask[k] == kCore) {
+      mask[k] = kPart;
+      ++added;
+    } else if (mask[k] == kDropped) {
+      mask[k] = 0;
+    }
+  }
+  return added;
+}
 
 size_t fill_unmeasured_part(const geometry::PinholeCamera& camera, const cloud::DepthView& depth,
                             const cloud::MaskView& person, const cloud::LabelSettings& range,
@@ -118,16 +152,7 @@ size_t fill_unmeasured_part(const geometry::PinholeCamera& camera, const cloud::
       }
     });
   }
-  size_t added = 0;
-  for (size_t k = 0; k < width * static_cast<size_t>(h); ++k) {
-    if (mask[k] == kPredicted || mask[k] == kCore) {
-      mask[k] = kPart;
-      ++added;
-    } else if (mask[k] == kDropped) {
-      mask[k] = 0;
-    }
-  }
-  return added;
+  return detail::settle_fill_marks(mask.first(width * static_cast<size_t>(h)));
 }
 
 }  // namespace artseg::segment

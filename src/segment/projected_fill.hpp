@@ -82,4 +82,19 @@ size_t fill_unmeasured_part(const geometry::PinholeCamera& camera, const cloud::
                             const geometry::RigidMotion& T_frame_ref, const ProjectedFillSettings& settings,
                             Span<uint8_t> mask);
 
+namespace detail {
+
+// The fill's marks while it works (the mask holds only 0 and kPart when it is
+// called): a pixel the splats cover, one on the prediction's rim, one within
+// rim_keep_radius_factor of a part point's projection (never the rim).
+inline constexpr uint8_t kFillPredicted = 2;
+inline constexpr uint8_t kFillDropped = 3;
+inline constexpr uint8_t kFillCore = 4;
+
+// The marks' end: kFillPredicted and kFillCore become 255, kFillDropped 0,
+// any other value stays; returns how many became 255.
+size_t settle_fill_marks(Span<uint8_t> mask);
+
+}  // namespace detail
+
 }  // namespace artseg::segment

@@ -325,3 +325,37 @@ TEST_CASE("projected fill: a depth beyond the labels' range is no measurement, a
   CHECK(added_far == added_zero);
   CHECK(with_far == with_zero);
 }
+
+TEST_CASE("the fill's marks settle as the byte-by-byte rule, at every length and offset, every byte value") {
+  // The oracle: each byte on its own.
+  const auto settle_one = [](uint8_t m, size_t& added) -> uint8_t {
+    if (m == detail::kFillPredicted || m == detail::kFillCore) {
+      ++added;
+      return 255;
+    }
+    return m == detail::kFillDropped ? uint8_t{0} : m;
+  };
+  std::vector<uint8_t> values(300);
+  for (size_t k = 0; k < values.size(); ++k) values[k] = static_cast<uint8_t>((k * 37 + k / 7) % 256);
+  for (size_t k = 0; k < values.size(); k += 5) values[k] = detail::kFillPredicted;  // runs of marks too
+  for (size_t k = 100; k < 140; ++k) values[k] = detail::kFillCore;
+  for (size_t k = 200; k < 216; ++k) values[k] = 0;  // a block with nothing marked
+  for (size_t offset = 0; offset < 17; ++offset) {
+    for (size_t length = 0; length + offset <= values.size(); length += 7) {
+      std::vector<uint8_t> fast(values), expected(values);
+      size_t expected_added = 0;
+      for (size_t k = offset; k < offset + length; ++k) expected[k] = settle_one(expected[k], expected_added);
+      const size_t added = detail::settle_fill_marks(Span<uint8_t>(fast.data() + offset, length));
+      REQUIRE(added == expected_added);
+      REQUIRE(fast == expected);  // and nothing outside the span touched
+    }
+  }
+  // Every byte value in every lane position.
+  for (int value = 0; value < 256; ++value) {
+    std::vector<uint8_t> fast(33, static_cast<uint8_t>(value)), expected(fast);
+    size_t expected_added = 0;
+    for (uint8_t& m : expected) m = settle_one(m, expected_added);
+    CHECK(detail::settle_fill_marks(Span<uint8_t>(fast.data(), fast.size())) == expected_added);
+    CHECK(fast == expected);
+  }
+}
