@@ -24,21 +24,31 @@ double mask_state(const geometry::PinholeCamera& camera, const cloud::DepthView&
   size_t part_points = 0;
   for (size_t k = 0; k < count; ++k) part_points += part_flags[k] != 0 ? 1u : 0u;
   if (part_points == 0) return state;
-  const size_t stride = (part_points + settings.max_points - 1) / settings.max_points;
+  const size_t max_points = std::min(settings.max_points, kMaxScoredPoints);
+  const size_t stride = (part_points + max_points - 1) / max_points;
   const FrameImage image{depth, {}};  // where a point falls (no person bits: the labels carry them)
 
-  // The score of state m over every stride-th part point.
-  size_t scored = 0;
+  // The scored points, every stride-th part point in index order, listed
+  // once (at most kMaxScoredPoints: 8 KB on the stack): the scan scores them
+  // about 30 times, and a pass over the reference's flags for each score
+  // (the cloud is mostly not the part) cost as much as the scoring.
+  uint32_t scored_index[kMaxScoredPoints];
+  size_t scored_count = 0;
+  for (size_t k = 0, seen = 0; k < count; ++k) {
+    // (At most ceil(part_points / stride) <= max_points are taken; the bound is kept anyway.)
+    if (part_flags[k] != 0 && seen++ % stride == 0 && scored_count < kMaxScoredPoints) {
+      scored_index[scored_count++] = static_cast<uint32_t>(k);
+    }
+  }
+
+  // The score of state m over the scored points.
   const auto score = [&](double m) {
     const geometry::RigidMotion T_frame_ref = geometry::joint_motion(joint, m);
     const Eigen::Matrix3f rotation = T_frame_ref.rotation.cast<float>();
     const Eigen::Vector3f translation = T_frame_ref.translation.cast<float>();
     double total = 0.0;
-    size_t seen = 0, n = 0;
-    for (size_t k = 0; k < count; ++k) {
-      if (part_flags[k] == 0) continue;
-      if (seen++ % stride != 0) continue;
-      ++n;
+    for (size_t i = 0; i < scored_count; ++i) {
+      const size_t k = scored_index[i];
       const Eigen::Vector3f p = rotation * reference.positions_m[k] + translation;
       ImagePixel pixel;
       if (!pixel_of(camera, image, p, pixel)) continue;
@@ -56,7 +66,6 @@ double mask_state(const geometry::PinholeCamera& camera, const cloud::DepthView&
         total -= 1.0;
       }
     }
-    scored = n;
     return total;
   };
 
@@ -71,7 +80,7 @@ double mask_state(const geometry::PinholeCamera& camera, const cloud::DepthView&
   // even that would not beat the reported state by the margin, the scan could
   // not change the answer, and once a state reaches it no later one can
   // (both stops leave the result as the full scan's).
-  const auto ceiling = static_cast<double>(scored);
+  const auto ceiling = static_cast<double>(scored_count);
   const double margin = settings.min_gain_fraction * ceiling;
   if (!(ceiling - reported > margin)) return state;
   double best_score = reported;

@@ -23,6 +23,10 @@
 
 namespace artseg::segment {
 
+// The most points mask_state scores, whatever MaskStateSettings::max_points
+// says (their indices are listed on the stack).
+inline constexpr size_t kMaxScoredPoints = 2048;
+
 struct MaskStateSettings {
   bool enabled = true;
   // Also for prismatic joints. Off: on the catalog the sliding door gains
@@ -40,7 +44,8 @@ struct MaskStateSettings {
   double prismatic_coarse_step_m = 0.01;
   double prismatic_fine_step_m = 0.00125;
   // Scored points, at most (an even stride over the part's points; the
-  // catalog scores the same with 600 as with 1500, at 40 % of the cost).
+  // catalog scores the same with 600 as with 1500, at 40 % of the cost);
+  // never more than kMaxScoredPoints.
   size_t max_points = 600;
   // The scan's best replaces the reported state only when its score exceeds
   // the reported state's by this fraction of the scored points. The catalog

@@ -88,3 +88,14 @@ TEST_CASE("mask state: prismatic joints keep the reported state unless enabled, 
   on.prismatic = true;
   CHECK(std::abs(p.state_for_mask(0.24, on) - 0.2) <= 0.003);
 }
+
+TEST_CASE("mask state: max_points above kMaxScoredPoints scores kMaxScoredPoints at most") {
+  const SwungPanel p;
+  const double reported = p.true_state + 8.0 * kDeg;
+  MaskStateSettings many;
+  many.max_points = 1000000;
+  MaskStateSettings capped;
+  capped.max_points = kMaxScoredPoints;
+  CHECK(p.state_for_mask(reported, many) == p.state_for_mask(reported, capped));
+  CHECK(std::abs(p.state_for_mask(reported, many) - p.true_state) <= 0.5 * kDeg);
+}
