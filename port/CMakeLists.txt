@@ -1,7 +1,11 @@
 # The port layer: files, formats, the clock and the CLI. With fixtures/, the
 # only place that may use OpenCV (core, imgcodecs, imgproc), nlohmann-json and CLI11.
-# The `artseg` binary links no imgcodecs (on Debian it pulls GDAL, Poppler, HDF5...,
-# ~50 MB resident): PNGs go through port/io's own codec; drawing uses imgproc.
+# artseg_port and the `artseg` binary link no OpenCV: PNGs go through port/io's
+# own codec and the overlay pictures through port/app's own raster and font
+# (OpenCV core and imgproc brought 16 more shared libraries, lapack, blas, tbb,
+# X11, GL, gfortran..., and about 6 ms to every process start; imgcodecs pulls
+# GDAL, Poppler, HDF5..., ~50 MB resident). OpenCV is still found here for the
+# benchmark (bench/, which links imgcodecs and imgproc itself) and the tests' oracles.
 find_package(ArtsegOpenCV REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
@@ -10,8 +14,7 @@ find_package(CLI11 2.1 REQUIRED)
 add_library(artseg_port STATIC)
 target_include_directories(artseg_port PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(artseg_port
-  PUBLIC artseg_internal artseg_thread_pool nlohmann_json::nlohmann_json
-  PRIVATE ArtsegOpenCV::imgproc)
+  PUBLIC artseg_internal artseg_thread_pool nlohmann_json::nlohmann_json)
 artseg_set_warnings(artseg_port)
 
 # The command-line tool `artseg`. Each command is a source file that registers

@@ -5,5 +5,7 @@ target_sources(artseg_port PRIVATE
   estimator_memory.cpp
   part_geometry.cpp
   part_ply.cpp
+  glyphs.cpp
+  raster.cpp
   overlay.cpp
   write_estimate.cpp)

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include <opencv2/imgproc.hpp>
+#include "app/raster.hpp"
 
 namespace artseg::app {
 namespace {
@@ -14,58 +14,71 @@ constexpr int kAxisPolylineSamples = 64;           // the projected axis, curved
 constexpr int kLineThickness_px = 2;
 constexpr double kArrowTipFraction = 0.15;
 constexpr int kHandNowRadius_px = 5;
+constexpr int kTrackThickness_px = 1;
+// The caption: the left end of its baseline, and its font pixels 2 x 2 (the
+// 5x7 glyphs at scale 1 are too small to read on a 512-pixel-wide picture).
+constexpr PixelPoint kCaptionBaselineLeft = {8, 20};
+constexpr int kCaptionScale = 2;
+// A point whose pixel coordinate exceeds this many times the picture's larger
+// side is not drawn (nor a line to it): it keeps the raster's coordinates
+// finite and small, and the raster clips the rest.
+constexpr double kDrawableReach = 4.0;
 
-cv::Scalar rgb_scalar(const std::array<uint8_t, 3>& rgb) { return cv::Scalar(rgb[0], rgb[1], rgb[2]); }
-
-cv::Point to_point(const Vec2& px) {
-  return cv::Point(static_cast<int>(std::lround(px.x())), static_cast<int>(std::lround(px.y())));
-}
-
-// Pixel of a camera-frame point, if it is in front of the camera and its
-// pixel is within a generous box around the image (OpenCV clips the lines).
-std::optional<cv::Point> projected(const geometry::PinholeCamera& camera, const Vec3& p_m) {
-  if (!(p_m.z() > kMinDepthForProjection_m)) return std::nullopt;
-  const Vec2 px = camera.project(p_m);
-  const double limit = 4.0 * std::max(camera.width, camera.height);
+// The nearest pixel centre of a point, if the point is finite and within reach.
+std::optional<PixelPoint> drawable_pixel(const Vec2& px, int width, int height) {
+  const double limit = std::min(kDrawableReach * std::max(width, height), static_cast<double>(kCoordinateLimit_px));
   if (!std::isfinite(px.x()) || !std::isfinite(px.y()) || std::abs(px.x()) > limit || std::abs(px.y()) > limit) {
     return std::nullopt;
   }
-  return to_point(px);
+  return PixelPoint{static_cast<int>(std::lround(px.x())), static_cast<int>(std::lround(px.y()))};
 }
 
-void draw_axis(cv::Mat& image, const OverlayInputs& in) {
+// Pixel of a camera-frame point, if it is in front of the camera and its
+// pixel is within reach of the picture (the raster clips the lines).
+std::optional<PixelPoint> projected(const geometry::PinholeCamera& camera, const Vec3& p_m) {
+  if (!(p_m.z() > kMinDepthForProjection_m)) return std::nullopt;
+  return drawable_pixel(camera.project(p_m), camera.width, camera.height);
+}
+
+void draw_axis(io::ColorImage& image, const OverlayInputs& in) {
   const std::vector<Vec3> points = masked_points(*in.camera, in.depth_unit_m, *in.depth, *in.mask);
   const std::optional<AxisSegment> segment = axis_segment(*in.joint, points, in.range);
   if (!segment) return;
-  const cv::Scalar colour = rgb_scalar(kAxisLineRgb);
   if (in.joint->type == geometry::JointType::kPrismatic) {
-    const std::optional<cv::Point> from = projected(*in.camera, segment->from_m);
-    const std::optional<cv::Point> to = projected(*in.camera, segment->to_m);
-    if (from && to) cv::arrowedLine(image, *from, *to, colour, kLineThickness_px, cv::LINE_8, 0, kArrowTipFraction);
+    const std::optional<PixelPoint> from = projected(*in.camera, segment->from_m);
+    const std::optional<PixelPoint> to = projected(*in.camera, segment->to_m);
+    if (from && to) draw_arrowed_line(image, *from, *to, kLineThickness_px, kArrowTipFraction, kAxisLineRgb);
     return;
   }
-  std::optional<cv::Point> previous;
+  std::optional<PixelPoint> previous;
   for (int k = 0; k < kAxisPolylineSamples; ++k) {
     const double t = static_cast<double>(k) / (kAxisPolylineSamples - 1);
-    const std::optional<cv::Point> now = projected(*in.camera, segment->from_m + t * (segment->to_m - segment->from_m));
-    if (previous && now) cv::line(image, *previous, *now, colour, kLineThickness_px, cv::LINE_8);
+    const Vec3 point_m = segment->from_m + t * (segment->to_m - segment->from_m);
+    const std::optional<PixelPoint> now = projected(*in.camera, point_m);
+    if (previous && now) draw_line(image, *previous, *now, kLineThickness_px, kAxisLineRgb);
     previous = now;
   }
 }
 
-void draw_hand_track(cv::Mat& image, const OverlayInputs& in) {
+// A track entry's pixel: none for a frame without a detection or a centroid
+// out of reach (the track skips both).
+std::optional<PixelPoint> track_pixel(const std::optional<std::array<double, 2>>& entry, const io::ColorImage& image) {
+  if (!entry) return std::nullopt;
+  return drawable_pixel(Vec2((*entry)[0], (*entry)[1]), image.width, image.height);
+}
+
+void draw_hand_track(io::ColorImage& image, const OverlayInputs& in) {
   const auto& track = *in.hand_track_px;
-  std::optional<cv::Point> previous;
+  std::optional<PixelPoint> previous;
   for (const auto& entry : track) {
-    if (!entry) continue;  // a frame without a detection: the track skips it
-    const cv::Point now = to_point(Vec2((*entry)[0], (*entry)[1]));
-    if (previous) cv::line(image, *previous, now, rgb_scalar(kTrackRgb), 1, cv::LINE_8);
+    const std::optional<PixelPoint> now = track_pixel(entry, image);
+    if (!now) continue;
+    if (previous) draw_line(image, *previous, *now, kTrackThickness_px, kTrackRgb);
     previous = now;
   }
-  if (in.position < track.size() && track[in.position]) {
-    const auto& now = *track[in.position];
-    cv::circle(image, to_point(Vec2(now[0], now[1])), kHandNowRadius_px, rgb_scalar(kHandNowRgb), kLineThickness_px,
-               cv::LINE_8);
+  if (in.position >= track.size()) return;
+  if (const std::optional<PixelPoint> now = track_pixel(track[in.position], image)) {
+    draw_circle(image, *now, kHandNowRadius_px, kLineThickness_px, kHandNowRgb);
   }
 }
 
@@ -109,13 +122,9 @@ io::ColorImage draw_overlay(const OverlayInputs& in) {
       picture.rgb[3 * k + c] = static_cast<uint8_t>((picture.rgb[3 * k + c] + kTintRgb[c]) / 2);
     }
   }
-  cv::Mat image(picture.height, picture.width, CV_8UC3, picture.rgb.data());  // RGB order, shares the buffer
-  draw_hand_track(image, in);
-  draw_axis(image, in);
-  if (!in.caption.empty()) {
-    cv::putText(image, in.caption, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.5, rgb_scalar(kCaptionRgb), 1,
-                cv::LINE_8);
-  }
+  draw_hand_track(picture, in);
+  draw_axis(picture, in);
+  draw_text(picture, kCaptionBaselineLeft, in.caption, kCaptionScale, kCaptionRgb);
   return picture;
 }
 

@@ -51,3 +51,7 @@ target_compile_definitions(test_cli_estimate PRIVATE
   ARTSEG_CLI_PATH="$<TARGET_FILE:artseg_cli>"
   ARTSEG_SCENE_DIR="${PROJECT_SOURCE_DIR}/fixtures/scenes")
 add_dependencies(test_cli_estimate artseg_cli)
+
+# The overlay's raster and font (port/app) against brute-force oracles.
+artseg_add_test(test_raster test_raster.cpp)
+target_link_libraries(test_raster PRIVATE artseg_port)
