@@ -66,6 +66,16 @@ ARTSEG_FORCE_INLINE bool normal_here(const FrameInputs& in, const Sample& s, flo
   return normal_near_border(in, s, depth_m, normal_out);
 }
 
+// The voxel passes compute each sample's key kKeysAhead samples before they
+// use it, and prefetch its table slot then (unless it is the key in use: most
+// samples share the voxel of the ones before): a new key's slot is a cache
+// miss in a table of megabytes, and the pass would otherwise wait for it. The
+// same keys, in the same order. The lid_chest push (98 K samples and two
+// coarsening trials a frame) 5.4 -> 4.6 ms, the drawer's 4.4 -> 3.9 ms. (The
+// ring written as a class, its keys and the run behind references, measured
+// 6.0 and 4.4 ms: no faster than no prefetch. Each pass keeps its own.)
+constexpr size_t kKeysAhead = 8;
+
 inline void prefetch(const void* address) {
 #if defined(__GNUC__)
   __builtin_prefetch(address);
@@ -73,43 +83,6 @@ inline void prefetch(const void* address) {
   (void)address;
 #endif
 }
-
-// The voxel keys of a run's samples in turn, each computed kAhead samples
-// before it is taken and its table slot prefetched then: a new key's slot is
-// a cache miss in a table of megabytes, and the pass would otherwise wait for
-// it (the lid_chest push, 98 K samples and two coarsening trials a frame:
-// 5.6 -> 4.7 ms). The same keys as voxel_key on each sample.
-class KeysAhead {
- public:
-  KeysAhead(const SampleRun& run, const FrameInputs& in, float inverse_voxel, Span<const VoxelScratch::Cell> table)
-      : run_(run), in_(in), inverse_voxel_(inverse_voxel), table_(table) {
-    for (size_t k = 0; k < kAhead && k < run.count; ++k) ahead_[k] = compute(k);
-  }
-  // Sample k's key; k = 0, 1, 2, ... in turn.
-  int64_t take(size_t k) {
-    const int64_t key = ahead_[k % kAhead];
-    if (k + kAhead < run_.count) ahead_[k % kAhead] = compute(k + kAhead);
-    return key;
-  }
-
- private:
-  static constexpr size_t kAhead = 8;
-  int64_t compute(size_t k) {
-    const Sample& s = run_[k];
-    const int64_t key =
-        voxel_key(in_.rays.point(pixel_of(s, in_.depth.width), depth_of(s, in_)), inverse_voxel_, run_.tag);
-    // Most samples share the voxel of the one before: its slot is on its way.
-    if (key != last_computed_) prefetch(&table_[static_cast<size_t>(hash_key(key)) & (table_.size() - 1)]);
-    last_computed_ = key;
-    return key;
-  }
-  const SampleRun& run_;
-  const FrameInputs& in_;
-  float inverse_voxel_;
-  Span<const VoxelScratch::Cell> table_;
-  int64_t ahead_[kAhead] = {};
-  int64_t last_computed_ = kEmptyKey;
-};
 
 // The slot of key in the table: its cell, or the empty slot where it goes.
 size_t find_slot(Span<const VoxelScratch::Cell> table, int64_t key) {
@@ -147,10 +120,24 @@ bool run_fits(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t
   size_t cell_count = cells_before;
   VoxelScratch::RecentKey last{kEmptyKey, 0};
   bool fits = true;
-  KeysAhead keys(run, in, inverse_voxel, table);
+  const auto key_of = [&](size_t k) {
+    const Sample& s = run[k];
+    return voxel_key(in.rays.point(pixel_of(s, in.depth.width), depth_of(s, in)), inverse_voxel, run.tag);
+  };
+  const size_t mask = table.size() - 1;
+  int64_t ahead[kKeysAhead];
+  for (size_t k = 0; k < kKeysAhead && k < run.count; ++k) {
+    ahead[k] = key_of(k);
+    prefetch(&table[static_cast<size_t>(hash_key(ahead[k])) & mask]);
+  }
   for (size_t k = 0; k < run.count; ++k) {
     const Sample& s = run[k];
-    const int64_t key = keys.take(k);
+    const int64_t key = ahead[k % kKeysAhead];
+    if (k + kKeysAhead < run.count) {
+      const int64_t next = key_of(k + kKeysAhead);
+      ahead[k % kKeysAhead] = next;
+      if (next != key) prefetch(&table[static_cast<size_t>(hash_key(next)) & mask]);
+    }
     VoxelScratch::RecentKey& recent = recent_of(scratch, s);
     if (key == last.key || key == recent.key) {
       if (key == last.key) recent = last;
@@ -179,13 +166,27 @@ bool add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t 
   forget_recent(scratch);
   const float inverse_voxel = 1.0f / voxel_m;
   VoxelScratch::RecentKey last{kEmptyKey, 0};
-  KeysAhead keys(run, in, inverse_voxel, table);
+  const auto key_of = [&](size_t k) {
+    const Sample& s = run[k];
+    return voxel_key(in.rays.point(pixel_of(s, in.depth.width), depth_of(s, in)), inverse_voxel, run.tag);
+  };
+  const size_t mask = table.size() - 1;
+  int64_t ahead[kKeysAhead];
+  for (size_t k = 0; k < kKeysAhead && k < run.count; ++k) {
+    ahead[k] = key_of(k);
+    prefetch(&table[static_cast<size_t>(hash_key(ahead[k])) & mask]);
+  }
   for (size_t k = 0; k < run.count; ++k) {
     const Sample& s = run[k];
     const size_t pixel = pixel_of(s, in.depth.width);
     const float depth_m = depth_of(s, in);
     const Vec3f p = in.rays.point(pixel, depth_m);
-    const int64_t key = keys.take(k);  // voxel_key(p, inverse_voxel, run.tag)
+    const int64_t key = ahead[k % kKeysAhead];
+    if (k + kKeysAhead < run.count) {
+      const int64_t next = key_of(k + kKeysAhead);
+      ahead[k % kKeysAhead] = next;
+      if (next != key) prefetch(&table[static_cast<size_t>(hash_key(next)) & mask]);
+    }
     VoxelScratch::RecentKey& recent = recent_of(scratch, s);
     if (key == last.key) {
       recent = last;
