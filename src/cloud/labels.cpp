@@ -114,19 +114,6 @@ void dilate_mask(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<u
 
 namespace {
 
-// The largest float f with double(f) <= bound: for a float d, double(d) <=
-// bound exactly when d <= f (a float above f is above bound too), so a float
-// comparison gives the double one's answer.
-float float_at_most(double bound) {
-  const float largest = std::numeric_limits<float>::max();
-  if (std::isnan(bound)) return std::numeric_limits<float>::quiet_NaN();  // no comparison holds
-  if (bound >= static_cast<double>(largest)) return largest;
-  if (bound <= -static_cast<double>(largest)) return -largest;
-  float f = static_cast<float>(bound);
-  if (static_cast<double>(f) > bound) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-  return f;
-}
-
 // True when some background pixel within the search window has a depth within
 // threshold of z (the centre first: the common case costs one comparison).
 template <typename BackgroundAt>
@@ -223,48 +210,84 @@ void label_pixels(const DepthView& frame, const DepthView& background, const Mas
   // outcome, see float_at_most).
   const float centre_bound_m = float_at_most(settings.static_min_threshold_m);
   const int r = settings.static_search_px;
+  // One pixel's label (row v, with its rows' pointers).
+  const auto label_at = [&](int u, int v, const uint16_t* frame_row, const uint16_t* background_row,
+                            const uint8_t* person_row) {
+    const float z = table.metres(frame_row[u]);
+    if (!(z > 0.0f)) return PixelLabel::kInvalid;
+    if (person_row != nullptr && person_row[u] != 0) return PixelLabel::kPerson;
+    const float z_bg = table.metres(background_row[u]);
+    if (z_bg > 0.0f && std::abs(z - z_bg) <= centre_bound_m) return PixelLabel::kStatic;
+    const float bound_m =
+        float_at_most(static_threshold_m(z, settings.static_min_threshold_m, settings.static_sigma_factor));
+    const auto near = [&](int x, int y) {
+      const float z_near = table.metres(background.at(x, y));
+      return z_near > 0.0f && std::abs(z - z_near) <= bound_m;
+    };
+    if (near(u, v)) return PixelLabel::kStatic;
+    const int x0 = std::max(0, u - r), x1 = std::min(w - 1, u + r);
+    const int y0 = std::max(0, v - r), y1 = std::min(h - 1, v + r);
+    if (blocks != nullptr && !blocks->range_of(x0, y0, x1, y1).may_hold(z, bound_m)) return PixelLabel::kDynamic;
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        if (near(x, y)) return PixelLabel::kStatic;
+      }
+    }
+    return PixelLabel::kDynamic;
+  };
+  const bool shortcut = table.has_valid_interval() && table.centre_count_margin() >= 0 &&
+                        table.centre_threshold_m() == settings.static_min_threshold_m;
   for (int v = 0; v < h; ++v) {
     const uint16_t* frame_row = frame.counts + static_cast<size_t>(v) * frame.stride;
     const uint16_t* background_row = background.counts + static_cast<size_t>(v) * background.stride;
     const uint8_t* person_row = have_person ? scratch.data() + static_cast<size_t>(v) * width : nullptr;
     PixelLabel* out = labels_out.data() + static_cast<size_t>(v) * width;
-    for (int u = 0; u < w; ++u) {
-      const float z = table.metres(frame_row[u]);
-      PixelLabel label = PixelLabel::kInvalid;
-      if (z > 0.0f) {
-        if (person_row != nullptr && person_row[u] != 0) {
-          label = PixelLabel::kPerson;
-        } else {
-          const float z_bg = table.metres(background_row[u]);
-          if (z_bg > 0.0f && std::abs(z - z_bg) <= centre_bound_m) {
-            label = PixelLabel::kStatic;
-          } else {
-            const float bound_m = float_at_most(
-                static_threshold_m(z, settings.static_min_threshold_m, settings.static_sigma_factor));
-            label = PixelLabel::kDynamic;
-            const auto near = [&](int x, int y) {
-              const float z_near = table.metres(background.at(x, y));
-              return z_near > 0.0f && std::abs(z - z_near) <= bound_m;
-            };
-            const int x0 = std::max(0, u - r), x1 = std::min(w - 1, u + r);
-            const int y0 = std::max(0, v - r), y1 = std::min(h - 1, v + r);
-            if (near(u, v)) {
-              label = PixelLabel::kStatic;
-            } else if (blocks == nullptr || blocks->range_of(x0, y0, x1, y1).may_hold(z, bound_m)) {
-              for (int y = y0; y <= y1 && label == PixelLabel::kDynamic; ++y) {
-                for (int x = x0; x <= x1; ++x) {
-                  if (near(x, y)) {
-                    label = PixelLabel::kStatic;
-                    break;
-                  }
-                }
-              }
-            }
-          }
+    int u = 0;
+#if defined(__SSE2__)
+    if (shortcut) {
+      // Eight pixels on their counts: invalid (count outside the valid
+      // interval), person, or static at the centre (the background's count
+      // valid and within centre_count_margin: the table checked that every
+      // such pair passes the float test). The same labels as label_at; a
+      // pixel none of these decide goes through label_at.
+      const __m128i flip = _mm_set1_epi16(static_cast<short>(0x8000));  // unsigned order as signed
+      const __m128i low = _mm_xor_si128(_mm_set1_epi16(static_cast<short>(table.valid_low())), flip);
+      const __m128i high = _mm_xor_si128(_mm_set1_epi16(static_cast<short>(table.valid_high())), flip);
+      const __m128i margin = _mm_set1_epi16(static_cast<short>(table.centre_count_margin()));
+      const __m128i zero = _mm_setzero_si128();
+      const auto valid_of = [&](__m128i counts) {
+        const __m128i c = _mm_xor_si128(counts, flip);
+        return _mm_andnot_si128(_mm_or_si128(_mm_cmplt_epi16(c, low), _mm_cmpgt_epi16(c, high)),
+                                _mm_set1_epi16(-1));
+      };
+      for (; u + 8 <= w; u += 8) {
+        const __m128i f = _mm_loadu_si128(reinterpret_cast<const __m128i*>(frame_row + u));
+        const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(background_row + u));
+        const __m128i valid = valid_of(f);
+        __m128i person16 = zero;
+        if (person_row != nullptr) {
+          const __m128i p8 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(person_row + u));
+          person16 = _mm_andnot_si128(_mm_cmpeq_epi16(_mm_unpacklo_epi8(p8, p8), zero), _mm_set1_epi16(-1));
+        }
+        const __m128i difference = _mm_or_si128(_mm_subs_epu16(f, b), _mm_subs_epu16(b, f));
+        const __m128i centre = _mm_and_si128(valid_of(b), _mm_cmpeq_epi16(_mm_subs_epu16(difference, margin), zero));
+        const __m128i persons = _mm_and_si128(valid, person16);
+        const __m128i statics = _mm_andnot_si128(person16, _mm_and_si128(valid, centre));
+        const __m128i decided = _mm_or_si128(_mm_andnot_si128(valid, _mm_set1_epi16(-1)), _mm_or_si128(persons, statics));
+        const __m128i labels16 =
+            _mm_or_si128(_mm_and_si128(persons, _mm_set1_epi16(static_cast<short>(PixelLabel::kPerson))),
+                         _mm_and_si128(statics, _mm_set1_epi16(static_cast<short>(PixelLabel::kStatic))));
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(out + u), _mm_packus_epi16(labels16, labels16));
+        // The pixels the counts do not decide (two mask bits per 16-bit lane).
+        for (int open = ~_mm_movemask_epi8(decided) & 0xFFFF; open != 0; open &= open - 1) {
+          const int k = u + __builtin_ctz(static_cast<unsigned>(open)) / 2;
+          out[k] = label_at(k, v, frame_row, background_row, person_row);
+          open &= open - 1;  // the lane's second bit
         }
       }
-      out[u] = label;
     }
+#endif
+    for (; u < w; ++u) out[u] = label_at(u, v, frame_row, background_row, person_row);
   }
 }
 

@@ -227,3 +227,60 @@ TEST_CASE("blocks of another image size are not used; the labels are the same") 
   small.build(scene.background_view(), table.table, Span<DepthRange>(storage.data(), 3));
   CHECK_FALSE(small.covers(40, 30));
 }
+
+TEST_CASE("depth table: the valid counts are one interval; counts within the margin pass the centre test") {
+  struct Case {
+    double unit_m, threshold_m, min_m, max_m;
+  };
+  for (const Case c : {Case{0.001, 0.02, 0.3, 4.5}, Case{0.0001, 0.02, 0.3, 4.5}, Case{0.00025, 0.0051, 0.5, 12.0},
+                       Case{0.0009765625, 20 * 0.0009765625 - 1e-12, 0.3, 4.5}, Case{0.001, 0.0005, 0.3, 4.5}}) {
+    LabelSettings settings;
+    settings.static_min_threshold_m = c.threshold_m;
+    settings.min_depth_m = c.min_m;
+    settings.max_depth_m = c.max_m;
+    std::vector<float> storage(DepthTable::kEntries);
+    DepthTable table;
+    table.build(c.unit_m, settings, Span<float>(storage.data(), storage.size()));
+    REQUIRE(table.has_valid_interval());
+    CHECK(table.centre_threshold_m() == c.threshold_m);
+    size_t wrong_validity = 0;
+    for (size_t count = 0; count < DepthTable::kEntries; ++count) {
+      const bool inside = count >= table.valid_low() && count <= table.valid_high();
+      wrong_validity += (table.metres(static_cast<uint16_t>(count)) > 0.0f) != inside ? 1u : 0u;
+    }
+    CHECK(wrong_validity == 0);
+    const int margin = table.centre_count_margin();
+    INFO("unit " << c.unit_m << " threshold " << c.threshold_m << " margin " << margin);
+    // A sub-count threshold has no margin but 0 (equal counts); the others about threshold / unit.
+    CHECK(margin >= static_cast<int>(std::floor(c.threshold_m / c.unit_m)) - 2);
+    const float bound = float_at_most(c.threshold_m);
+    size_t failing = 0, pairs = 0;
+    for (int a = table.valid_low(); a <= table.valid_high(); ++a) {
+      for (int d = 0; d <= margin && a + d <= table.valid_high(); ++d) {
+        const float za = table.metres(static_cast<uint16_t>(a)), zb = table.metres(static_cast<uint16_t>(a + d));
+        failing += std::abs(za - zb) <= bound && std::abs(zb - za) <= bound ? 0u : 1u;
+        ++pairs;
+      }
+    }
+    CHECK(failing == 0);
+    CHECK(pairs > 4000);  // at least every valid count with itself
+  }
+}
+
+TEST_CASE("labels: a table built for another centre threshold takes no shortcut; the labels are the direct ones") {
+  std::mt19937_64 random(75);
+  LabelSettings table_settings;
+  table_settings.static_min_threshold_m = 0.05;
+  const Table table(table_settings);
+  REQUIRE(table.table.centre_threshold_m() == 0.05);
+  const LabelSettings settings;  // 0.02
+  const Scene scene(61, 37, random);
+  const size_t pixels = 61 * 37;
+  std::vector<uint8_t> scratch(pixels);
+  std::vector<PixelLabel> direct(pixels), fast(pixels);
+  label_pixels(scene.frame_view(), scene.background_view(), MaskView{}, settings, Span<uint8_t>(scratch.data(), pixels),
+               Span<PixelLabel>(direct.data(), pixels));
+  label_pixels(scene.frame_view(), scene.background_view(), MaskView{}, table.table, settings,
+               Span<uint8_t>(scratch.data(), pixels), Span<PixelLabel>(fast.data(), pixels));
+  CHECK(fast == direct);
+}
