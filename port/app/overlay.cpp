@@ -16,7 +16,7 @@ constexpr double kArrowTipFraction = 0.15;
 constexpr int kHandNowRadius_px = 5;
 constexpr int kTrackThickness_px = 1;
 // The caption: the left end of its baseline, and its font pixels 2 x 2 (the
-// 5x7 glyphs at scale 1 are too small to read on a 512-pixel-wide picture).
+// 5x9 glyphs (7 rows above the baseline) at scale 1 are too small to read on a 512-pixel-wide picture).
 constexpr PixelPoint kCaptionBaselineLeft = {8, 20};
 constexpr int kCaptionScale = 2;
 // A point whose pixel coordinate exceeds this many times the picture's larger

@@ -230,6 +230,7 @@ void draw_arrowed_line(io::ColorImage& image, PixelPoint from, PixelPoint to, in
   const double length = std::hypot(dx, dy);
   if (!(length > 0.0)) return;
   const double tip_length = tip_fraction * length;
+  if (!std::isfinite(tip_length)) return;  // (an infinite tip on a diagonal would make NaN ends)
   for (const double side : {1.0, -1.0}) {
     draw_line(image, to, stroke_end(to, dx / length, dy / length, tip_length, side), thickness_px, rgb);
   }

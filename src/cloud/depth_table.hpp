@@ -31,8 +31,9 @@ class DepthTable {
   bool built() const { return metres_.size() == kEntries; }
 
   // The valid counts (metres > 0) are exactly [valid_low, valid_high] when
-  // has_valid_interval() (always, for a positive unit: depth grows with the
-  // count and the range is an interval; checked at build).
+  // has_valid_interval(): whenever any count is valid, for a positive unit
+  // (depth grows with the count and the range is an interval; checked at
+  // build). No valid count (an empty range): false, and no shortcut.
   bool has_valid_interval() const { return valid_high_ >= valid_low_; }
   uint16_t valid_low() const { return static_cast<uint16_t>(valid_low_); }
   uint16_t valid_high() const { return static_cast<uint16_t>(valid_high_); }

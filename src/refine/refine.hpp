@@ -13,6 +13,7 @@
 #include "cloud/frame_cloud.hpp"
 #include "segment/candidates.hpp"
 #include "track/hand_track.hpp"
+#include "util/parallel_for.hpp"
 #include "util/span.hpp"
 
 namespace artseg::refine {
@@ -128,6 +129,8 @@ size_t hand_pairs(Span<const FrameHand> hands, double lambda, Span<align::Corres
 // the nearest-neighbour pairs alone: their faces often slide in their own plane,
 // which only the edges' nearest neighbours see (measured on the catalog, the
 // projective pairs make the sliding door's and the drawers' results worse).
+// parallel: the platform's parallel-for for the geometric pairs' search (none:
+// serial); the pairs, and so the estimate, are the same either way.
 align::IcpReport refine_joint(Span<const cloud::FrameCloud* const> frames, Span<const uint8_t> part_flags,
                               Span<const FrameHand> hands, const RefineSettings& settings,
                               align::JointEstimate& estimate, Span<align::Correspondence> pair_buffer,

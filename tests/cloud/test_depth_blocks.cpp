@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cloud/depth_blocks.hpp"
+#include "cloud/depth_noise.hpp"
 #include "cloud/depth_table.hpp"
 #include "cloud/labels.hpp"
 #include "support/random.hpp"
@@ -195,7 +196,10 @@ TEST_CASE("labels with the background's blocks equal the direct labels on random
           const float z = table.table.metres(scene.frame[static_cast<size_t>(v * w + u)]);
           const DepthRange range = blocks.range_of(std::max(0, u - r), std::max(0, v - r), std::min(w - 1, u + r),
                                                    std::min(h - 1, v + r));
-          ruled_out += range.may_hold(z, 0.02f) ? 0u : 1u;  // at least the threshold: ruled out for the labels too
+          // The window search's own bound (label_pixels' table form).
+          const float bound = float_at_most(
+              static_threshold_m(z, settings.static_min_threshold_m, settings.static_sigma_factor));
+          ruled_out += range.may_hold(z, bound) ? 0u : 1u;
         }
       }
     }
@@ -268,19 +272,36 @@ TEST_CASE("depth table: the valid counts are one interval; counts within the mar
 }
 
 TEST_CASE("labels: a table built for another centre threshold takes no shortcut; the labels are the direct ones") {
-  std::mt19937_64 random(75);
-  LabelSettings table_settings;
+  // Each column a count difference 0..63 to a flat background at 1 m (no
+  // search window, no noise growth: dynamic beyond 20 counts). A shortcut
+  // taken with the table's 50-count margin would call 21..50 static.
+  LabelSettings settings;
+  settings.static_search_px = 0;
+  settings.static_sigma_factor = 0.0;
+  LabelSettings table_settings = settings;
   table_settings.static_min_threshold_m = 0.05;
   const Table table(table_settings);
-  REQUIRE(table.table.centre_threshold_m() == 0.05);
-  const LabelSettings settings;  // 0.02
-  const Scene scene(61, 37, random);
-  const size_t pixels = 61 * 37;
+  REQUIRE(table.table.centre_count_margin() >= 49);
+  const int w = 64, h = 9;
+  const size_t pixels = static_cast<size_t>(w * h);
+  std::vector<uint16_t> background(pixels, 1000), frame(pixels);
+  for (size_t k = 0; k < pixels; ++k) frame[k] = static_cast<uint16_t>(1000 + k % static_cast<size_t>(w));
+  const DepthView frame_view{frame.data(), w, h, static_cast<size_t>(w), kUnitM};
+  const DepthView background_view{background.data(), w, h, static_cast<size_t>(w), kUnitM};
   std::vector<uint8_t> scratch(pixels);
   std::vector<PixelLabel> direct(pixels), fast(pixels);
-  label_pixels(scene.frame_view(), scene.background_view(), MaskView{}, settings, Span<uint8_t>(scratch.data(), pixels),
+  label_pixels(frame_view, background_view, MaskView{}, settings, Span<uint8_t>(scratch.data(), pixels),
                Span<PixelLabel>(direct.data(), pixels));
-  label_pixels(scene.frame_view(), scene.background_view(), MaskView{}, table.table, settings,
-               Span<uint8_t>(scratch.data(), pixels), Span<PixelLabel>(fast.data(), pixels));
+  label_pixels(frame_view, background_view, MaskView{}, table.table, settings, Span<uint8_t>(scratch.data(), pixels),
+               Span<PixelLabel>(fast.data(), pixels));
   CHECK(fast == direct);
+  size_t dynamic_within_margin = 0;
+  for (int u = 21; u <= 50; ++u) dynamic_within_margin += direct[static_cast<size_t>(u)] == PixelLabel::kDynamic;
+  CHECK(dynamic_within_margin == 30);  // the case the shortcut would get wrong is there
+  // The table built for the labels' own threshold takes it, with the same labels.
+  const Table own(settings);
+  std::vector<PixelLabel> shortcut(pixels);
+  label_pixels(frame_view, background_view, MaskView{}, own.table, settings, Span<uint8_t>(scratch.data(), pixels),
+               Span<PixelLabel>(shortcut.data(), pixels));
+  CHECK(shortcut == direct);
 }
