@@ -73,15 +73,46 @@ ARTSEG_FORCE_INLINE bool normal_here(const FrameInputs& in, const Sample& s, flo
 // same keys, in the same order. The lid_chest push (98 K samples and two
 // coarsening trials a frame) 5.4 -> 4.6 ms, the drawer's 4.4 -> 3.9 ms. (The
 // ring written as a class, its keys and the run behind references, measured
-// 6.0 and 4.4 ms: no faster than no prefetch. Each pass keeps its own.)
+// 6.0 and 4.4 ms: no faster than no prefetch. Each pass keeps its ring in a
+// local array, and the helpers below are inlined into it.)
 constexpr size_t kKeysAhead = 8;
 
-inline void prefetch(const void* address) {
+// Sample k's voxel key at the edge of inverse_voxel.
+ARTSEG_FORCE_INLINE int64_t sample_key(const SampleRun& run, const FrameInputs& in, float inverse_voxel, size_t k) {
+  const Sample& s = run[k];
+  return voxel_key(in.rays.point(pixel_of(s, in.depth.width), depth_of(s, in)), inverse_voxel, run.tag);
+}
+
+ARTSEG_FORCE_INLINE void prefetch_slot(Span<const VoxelScratch::Cell> table, int64_t key) {
 #if defined(__GNUC__)
-  __builtin_prefetch(address);
+  __builtin_prefetch(&table[static_cast<size_t>(hash_key(key)) & (table.size() - 1)]);
 #else
-  (void)address;
+  (void)table;
+  (void)key;
 #endif
+}
+
+// The ring's start: the keys of samples [0, kKeysAhead), their slots prefetched.
+ARTSEG_FORCE_INLINE void prime_keys(int64_t (&ahead)[kKeysAhead], const SampleRun& run, const FrameInputs& in,
+                                    float inverse_voxel, Span<const VoxelScratch::Cell> table) {
+  for (size_t k = 0; k < kKeysAhead && k < run.count; ++k) {
+    ahead[k] = sample_key(run, in, inverse_voxel, k);
+    prefetch_slot(table, ahead[k]);
+  }
+}
+
+// Sample k's key (k = 0, 1, ... in turn); the ring takes sample k +
+// kKeysAhead's in its place, its slot prefetched unless it is the same key.
+ARTSEG_FORCE_INLINE int64_t take_key(int64_t (&ahead)[kKeysAhead], size_t k, const SampleRun& run,
+                                     const FrameInputs& in, float inverse_voxel,
+                                     Span<const VoxelScratch::Cell> table) {
+  const int64_t key = ahead[k % kKeysAhead];
+  if (k + kKeysAhead < run.count) {
+    const int64_t next = sample_key(run, in, inverse_voxel, k + kKeysAhead);
+    ahead[k % kKeysAhead] = next;
+    if (next != key) prefetch_slot(table, next);
+  }
+  return key;
 }
 
 // The slot of key in the table: its cell, or the empty slot where it goes.
@@ -120,24 +151,11 @@ bool run_fits(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t
   size_t cell_count = cells_before;
   VoxelScratch::RecentKey last{kEmptyKey, 0};
   bool fits = true;
-  const auto key_of = [&](size_t k) {
-    const Sample& s = run[k];
-    return voxel_key(in.rays.point(pixel_of(s, in.depth.width), depth_of(s, in)), inverse_voxel, run.tag);
-  };
-  const size_t mask = table.size() - 1;
   int64_t ahead[kKeysAhead];
-  for (size_t k = 0; k < kKeysAhead && k < run.count; ++k) {
-    ahead[k] = key_of(k);
-    prefetch(&table[static_cast<size_t>(hash_key(ahead[k])) & mask]);
-  }
+  prime_keys(ahead, run, in, inverse_voxel, table);
   for (size_t k = 0; k < run.count; ++k) {
     const Sample& s = run[k];
-    const int64_t key = ahead[k % kKeysAhead];
-    if (k + kKeysAhead < run.count) {
-      const int64_t next = key_of(k + kKeysAhead);
-      ahead[k % kKeysAhead] = next;
-      if (next != key) prefetch(&table[static_cast<size_t>(hash_key(next)) & mask]);
-    }
+    const int64_t key = take_key(ahead, k, run, in, inverse_voxel, table);
     VoxelScratch::RecentKey& recent = recent_of(scratch, s);
     if (key == last.key || key == recent.key) {
       if (key == last.key) recent = last;
@@ -166,27 +184,14 @@ bool add_run(const SampleRun& run, const FrameInputs& in, float voxel_m, size_t 
   forget_recent(scratch);
   const float inverse_voxel = 1.0f / voxel_m;
   VoxelScratch::RecentKey last{kEmptyKey, 0};
-  const auto key_of = [&](size_t k) {
-    const Sample& s = run[k];
-    return voxel_key(in.rays.point(pixel_of(s, in.depth.width), depth_of(s, in)), inverse_voxel, run.tag);
-  };
-  const size_t mask = table.size() - 1;
   int64_t ahead[kKeysAhead];
-  for (size_t k = 0; k < kKeysAhead && k < run.count; ++k) {
-    ahead[k] = key_of(k);
-    prefetch(&table[static_cast<size_t>(hash_key(ahead[k])) & mask]);
-  }
+  prime_keys(ahead, run, in, inverse_voxel, table);
   for (size_t k = 0; k < run.count; ++k) {
     const Sample& s = run[k];
     const size_t pixel = pixel_of(s, in.depth.width);
     const float depth_m = depth_of(s, in);
     const Vec3f p = in.rays.point(pixel, depth_m);
-    const int64_t key = ahead[k % kKeysAhead];
-    if (k + kKeysAhead < run.count) {
-      const int64_t next = key_of(k + kKeysAhead);
-      ahead[k % kKeysAhead] = next;
-      if (next != key) prefetch(&table[static_cast<size_t>(hash_key(next)) & mask]);
-    }
+    const int64_t key = take_key(ahead, k, run, in, inverse_voxel, table);
     VoxelScratch::RecentKey& recent = recent_of(scratch, s);
     if (key == last.key) {
       recent = last;
