@@ -235,8 +235,11 @@ void label_pixels(const DepthView& frame, const DepthView& background, const Mas
     }
     return PixelLabel::kDynamic;
   };
-  const bool shortcut = table.has_valid_interval() && table.centre_count_margin() >= 0 &&
-                        table.centre_threshold_m() == settings.static_min_threshold_m;
+#if defined(__SSE2__)
+  // The eight-pixel path below needs the table's margin for these labels' threshold.
+  const bool shortcut_ok = table.has_valid_interval() && table.centre_count_margin() >= 0 &&
+                           table.centre_threshold_m() == settings.static_min_threshold_m;
+#endif
   for (int v = 0; v < h; ++v) {
     const uint16_t* frame_row = frame.counts + static_cast<size_t>(v) * frame.stride;
     const uint16_t* background_row = background.counts + static_cast<size_t>(v) * background.stride;
@@ -244,7 +247,7 @@ void label_pixels(const DepthView& frame, const DepthView& background, const Mas
     PixelLabel* out = labels_out.data() + static_cast<size_t>(v) * width;
     int u = 0;
 #if defined(__SSE2__)
-    if (shortcut) {
+    if (shortcut_ok) {
       // Eight pixels on their counts: invalid (count outside the valid
       // interval), person, or static at the centre (the background's count
       // valid and within centre_count_margin: the table checked that every
