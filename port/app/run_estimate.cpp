@@ -100,7 +100,8 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
   }
   const size_t frame_count = manifest.frame_indices.size();
   run.hand_track_px.reserve(frame_count);
-  HeldFrames held(options.compute_masks ? frame_count : 0, options.held_frame_bytes);
+  HeldFrames held(options.compute_masks ? frame_count : 0, options.held_frame_bytes, background.width,
+                  background.height, options.use_person_masks);
   for (size_t k = 0; k < frame_count; ++k) {
     const io::Frame frame = io::read_frame(dir, manifest, manifest.frame_indices[k], parts);
     report(options, "reading frames", k + 1, frame_count);
@@ -166,7 +167,7 @@ EstimateRun run_estimate(const std::string& dir, const EstimateOptions& options)
         const uint16_t* depth = nullptr;
         const uint8_t* person = nullptr;
         if (held.held(k)) {
-          depth = held.depth(k).counts.data();
+          depth = held.depth_counts(k);
           if (held.has_person_mask(k)) {
             held.person_mask(k, person_values);
             person = person_values.data();

@@ -2,6 +2,7 @@
 // mask as 0/1, the estimator reads only non-zero), within the byte budget.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 
 #include "app/held_frames.hpp"
@@ -13,6 +14,11 @@ io::DepthImage random_depth(std::mt19937_64& rng, int w, int h) {
   io::DepthImage d{w, h, std::vector<uint16_t>(static_cast<size_t>(w * h))};
   for (uint16_t& c : d.counts) c = static_cast<uint16_t>(rng());
   return d;
+}
+
+bool same_counts(const app::HeldFrames& held, size_t position, const io::DepthImage& d) {
+  const uint16_t* counts = held.depth_counts(position);
+  return counts != nullptr && std::equal(d.counts.begin(), d.counts.end(), counts);
 }
 
 TEST_CASE("HeldFrames: frames back as pushed, within the budget") {
@@ -32,8 +38,8 @@ TEST_CASE("HeldFrames: frames back as pushed, within the budget") {
   CHECK_FALSE(held.held(2));
   CHECK_FALSE(held.held(3));
   CHECK(held.bytes_held() == 2 * depth_bytes + mask_bytes);
-  CHECK(held.depth(0).counts == d0.counts);
-  CHECK(held.depth(1).counts == d1.counts);
+  CHECK(same_counts(held, 0, d0));
+  CHECK(same_counts(held, 1, d1));
   CHECK(held.has_person_mask(0));
   CHECK_FALSE(held.has_person_mask(1));
   std::vector<uint8_t> values;
@@ -45,7 +51,7 @@ TEST_CASE("HeldFrames: frames back as pushed, within the budget") {
   CHECK(held.bytes_held() == depth_bytes);
   held.hold(2, d2, nullptr);  // room again
   CHECK(held.held(2));
-  CHECK(held.depth(2).counts == d2.counts);
+  CHECK(same_counts(held, 2, d2));
   held.person_mask(2, values);  // held without a mask: all 0
   CHECK(values == std::vector<uint8_t>(static_cast<size_t>(w * h), 0));
 }
@@ -65,6 +71,54 @@ TEST_CASE("HeldFrames: a person mask of another size than the depth is not held"
   std::vector<uint8_t> values(5, 9);
   held.person_mask(0, values);  // not held: nothing
   CHECK(values.empty());
+}
+
+}  // namespace
+}  // namespace artseg
+
+namespace artseg {
+namespace {
+
+// Every frame of the recording's size fits the budget: the frames go into the
+// huge-page slots and come back as pushed, the same as from the heap; a frame
+// of another size is held from the heap.
+TEST_CASE("HeldFrames: the slots hold what the heap would") {
+  std::mt19937_64 rng(1217);
+  const int w = 37, h = 11;
+  const size_t depth_bytes = size_t{2} * w * h;
+  const size_t mask_bytes = (static_cast<size_t>(w * h) + 7) / 8;
+  const size_t budget = 3 * (depth_bytes + mask_bytes) + 64;
+  app::HeldFrames slots(3, budget, w, h, true);
+  app::HeldFrames heap(3, budget);
+  CHECK(slots.uses_slots());
+  CHECK_FALSE(heap.uses_slots());
+  CHECK_FALSE(app::HeldFrames(4, budget, w, h, true).uses_slots());  // 4 frames do not fit: no slots
+  std::vector<io::DepthImage> depths;
+  for (int k = 0; k < 3; ++k) depths.push_back(random_depth(rng, w, h));
+  io::MaskImage m{w, h, std::vector<uint8_t>(static_cast<size_t>(w * h))};
+  for (uint8_t& v : m.values) v = static_cast<uint8_t>(rng() % 2 == 0 ? 200 : 0);
+  for (size_t k = 0; k < 3; ++k) {
+    const io::MaskImage* mask = k == 1 ? nullptr : &m;
+    slots.hold(k, depths[k], mask);
+    heap.hold(k, depths[k], mask);
+  }
+  CHECK(slots.bytes_held() == heap.bytes_held());
+  std::vector<uint8_t> from_slots, from_heap;
+  for (size_t k = 0; k < 3; ++k) {
+    CHECK(slots.held(k));
+    CHECK(same_counts(slots, k, depths[k]));
+    CHECK(slots.has_person_mask(k) == heap.has_person_mask(k));
+    slots.person_mask(k, from_slots);
+    heap.person_mask(k, from_heap);
+    CHECK(from_slots == from_heap);
+  }
+  slots.release(0);
+  CHECK_FALSE(slots.held(0));
+  CHECK(slots.depth_counts(0) == nullptr);
+  const io::DepthImage other = random_depth(rng, w - 1, h);  // another size: from the heap
+  slots.hold(0, other, nullptr);
+  CHECK(slots.held(0));
+  CHECK(same_counts(slots, 0, other));
 }
 
 }  // namespace
