@@ -6,7 +6,11 @@
 # X11, GL, gfortran..., and about 6 ms to every process start; imgcodecs pulls
 # GDAL, Poppler, HDF5..., ~50 MB resident). OpenCV is still found here for the
 # benchmark (bench/, which links imgcodecs and imgproc itself) and the tests' oracles.
-find_package(ArtsegOpenCV REQUIRED)
+# A cross build of the port layer (preset aarch64-cli: the `artseg` binary for the
+# benchmark's instruction count under qemu) needs neither, nor OpenCV.
+if(NOT CMAKE_CROSSCOMPILING)
+  find_package(ArtsegOpenCV REQUIRED)
+endif()
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 
@@ -29,6 +33,6 @@ add_subdirectory(cli)
 add_subdirectory(eval)
 add_subdirectory(app)
 # The benchmark interposes malloc (its counting allocator): not with the sanitizers.
-if(NOT ARTSEG_SANITIZE)
+if(NOT ARTSEG_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(bench)
 endif()

@@ -21,6 +21,8 @@ ARTSEG_DEBIAN_PACKAGES=(
   nlohmann-json3-dev libcli11-dev
   # cross builds and running their tests
   qemu-user g++-aarch64-linux-gnu g++-arm-linux-gnueabihf
+  # the benchmark: callgrind's instruction counts (and its header, valgrind/callgrind.h)
+  valgrind
   # fuzzers (libFuzzer comes with clang's runtime libraries)
   clang-14 libclang-rt-14-dev
 )

@@ -39,7 +39,9 @@ add_subdirectory(pipeline)
 add_subdirectory(reliability)
 add_subdirectory(fuzz)
 
-if(ARTSEG_BUILD_PORT)
+# The port layer's tests use OpenCV as an oracle: not in a cross build of the port
+# layer (preset aarch64-cli builds the `artseg` binary alone).
+if(ARTSEG_BUILD_PORT AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(port)
   add_subdirectory(fixtures)
   add_subdirectory(eval)
@@ -47,6 +49,16 @@ if(ARTSEG_BUILD_PORT)
   if(TARGET artseg_bench)
     add_test(NAME artseg_bench_smoke COMMAND artseg_bench --smoke --work ${PROJECT_BINARY_DIR}/bench-smoke)
     set_tests_properties(artseg_bench_smoke PROPERTIES LABELS "bench;fast" TIMEOUT 300)
+  endif()
+  # The instruction-counting qemu plugin of `artseg_bench --qemu-aarch64`
+  # against callgrind, both counting one x86-64 program.
+  if(TARGET artseg_qemu_insn)
+    add_executable(count_target bench/count_target.c)
+    artseg_set_c_warnings(count_target)
+    add_test(NAME qemu_insn_count
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/qemu_insn_count.sh $<TARGET_FILE:artseg_qemu_insn>
+                     $<TARGET_FILE:count_target> ${CMAKE_CURRENT_BINARY_DIR}/qemu-insn-count)
+    set_tests_properties(qemu_insn_count PROPERTIES LABELS "bench;fast" SKIP_RETURN_CODE 77 TIMEOUT 120)
   endif()
 endif()
 

@@ -2,9 +2,11 @@
 # compilers + qemu-user). A per-triple file sets ARTSEG_CROSS_TRIPLE,
 # ARTSEG_CROSS_PROCESSOR and ARTSEG_CROSS_QEMU, then includes this file.
 #
-# Cross builds cover the core and its tests (configure with -DARTSEG_BUILD_PORT=OFF):
-# the core's dependencies Eigen and nanoflann, and Catch2 for the tests, are
-# header-only, so the host's Debian packages serve every target.
+# Cross builds cover the core and its tests (configure with -DARTSEG_BUILD_PORT=OFF),
+# or the `artseg` binary without tests (preset aarch64-cli, for the benchmark's
+# instruction count under qemu). Every dependency they use is header-only (Eigen
+# and nanoflann for the core, Catch2 for the tests, nlohmann-json and CLI11 for
+# the binary), so the host's Debian packages serve every target.
 if(NOT ARTSEG_CROSS_TRIPLE OR NOT ARTSEG_CROSS_PROCESSOR OR NOT ARTSEG_CROSS_QEMU)
   message(FATAL_ERROR "linux-cross-base.cmake: include it from a per-triple toolchain file "
                       "that sets ARTSEG_CROSS_TRIPLE, ARTSEG_CROSS_PROCESSOR and ARTSEG_CROSS_QEMU")
@@ -30,6 +32,9 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 set(Eigen3_DIR /usr/share/eigen3/cmake CACHE PATH "Eigen3 (header-only, host package)")
 set(nanoflann_DIR /usr/share/nanoflann/cmake CACHE PATH "nanoflann (header-only, host package)")
 set(Catch2_DIR /usr/lib/cmake/Catch2 CACHE PATH "Catch2 (header-only, host package)")
+# The port layer's, for a cross build of the `artseg` binary (preset aarch64-cli).
+set(nlohmann_json_DIR /usr/share/cmake/nlohmann_json CACHE PATH "nlohmann-json (header-only, host package)")
+set(CLI11_DIR /usr/share/cmake/CLI11 CACHE PATH "CLI11 (header-only, host package)")
 
 # nanoflann's and Catch2's imported targets name /usr/include, the host's header
 # directory. As -isystem it would come before the target's C library headers;

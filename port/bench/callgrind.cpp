@@ -1,59 +1,49 @@
 #include "bench/callgrind.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <fstream>
+#include "bench/quiet_child.hpp"
 
 namespace artseg::bench {
 
-CallgrindCount run_callgrind(const std::string& region, const std::vector<std::string>& self_args,
-                             const std::string& out_file) {
+namespace {
+
+// valgrind --tool=callgrind on command, collecting from the start or only
+// where the program toggles it (CALLGRIND_TOGGLE_COLLECT in core_run.cpp).
+CallgrindCount count_instructions(const std::string& region, const std::vector<std::string>& command,
+                                  bool collect_at_start, const std::string& out_file) {
   CallgrindCount count;
   count.region = region;
   count.out_file = out_file;
-  std::vector<std::string> args{"valgrind", "--tool=callgrind", "--collect-atstart=no",
+  std::vector<std::string> args{"valgrind", "--tool=callgrind",
+                                collect_at_start ? "--collect-atstart=yes" : "--collect-atstart=no",
                                 "--callgrind-out-file=" + out_file};
-  args.insert(args.end(), self_args.begin(), self_args.end());
-  args.push_back("--callgrind-child");
-  args.push_back(region);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) {
-    count.error = "fork failed";
-    return count;
-  }
-  if (pid == 0) {
-    const int null_fd = open("/dev/null", O_WRONLY);
-    if (null_fd >= 0) {
-      dup2(null_fd, STDOUT_FILENO);
-      dup2(null_fd, STDERR_FILENO);
-    }
-    execvp(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    count.error = "valgrind exited with " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+  args.insert(args.end(), command.begin(), command.end());
+  const int exit_code = run_quiet_child(args);
+  if (exit_code != 0) {
+    count.error = "valgrind exited with " + std::to_string(exit_code);
     return count;
   }
   // The profile's "summary:" (or "totals:") line holds the event totals, Ir first.
-  std::ifstream in(out_file);
-  std::string text;
-  while (std::getline(in, text)) {
-    for (const char* key : {"summary: ", "totals: "}) {
-      if (text.rfind(key, 0) == 0) {
-        count.instructions = std::stoull(text.substr(std::string(key).size()));
-        return count;
-      }
-    }
+  unsigned long long instructions = 0;
+  if (!read_count_line(out_file, {"summary: ", "totals: "}, instructions)) {
+    count.error = out_file + ": no summary line";
+    return count;
   }
-  count.error = out_file + ": no summary line";
+  count.instructions = instructions;
   return count;
+}
+
+}  // namespace
+
+CallgrindCount run_callgrind(const std::string& region, const std::vector<std::string>& self_args,
+                             const std::string& out_file) {
+  std::vector<std::string> command = self_args;
+  command.push_back("--callgrind-child");
+  command.push_back(region);
+  return count_instructions(region, command, false, out_file);
+}
+
+CallgrindCount run_callgrind_whole(const std::vector<std::string>& command, const std::string& out_file) {
+  return count_instructions("whole run", command, true, out_file);
 }
 
 }  // namespace artseg::bench

@@ -3,6 +3,7 @@
 // Performance section shows the command and the latest table.
 #include <algorithm>
 #include <exception>
+#include <iomanip>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -12,7 +13,9 @@
 #include "bench/callgrind.hpp"
 #include "bench/core_run.hpp"
 #include "bench/measure.hpp"
+#include "bench/output_compare.hpp"
 #include "bench/plot.hpp"
+#include "bench/qemu_count.hpp"
 #include "bench/report.hpp"
 #include "bench/scaling.hpp"
 #include "io/atomic_file.hpp"
@@ -42,6 +45,7 @@ struct Options {
   bool callgrind = false;
   uint32_t threads = 1;  // > 1: the 1-thread against n-thread wall-clock comparison
   std::string callgrind_child;  // internal: the region to collect in this run
+  std::string qemu_aarch64_artseg;  // the aarch64 `artseg` binary to count under qemu-aarch64
 };
 
 std::string sensor_name(const std::string& label) { return label == "azure" ? kAzureSensor : kKinectV2Sensor; }
@@ -78,6 +82,48 @@ int callgrind_parent(const Options& o, const std::string& self) {
     std::cout << "callgrind " << o.scenes.front() << " kinect " << o.frames.front() << " frames, " << region
               << ": " << c.instructions << " instructions (" << out << ")\n";
   }
+  return 0;
+}
+
+// The whole `artseg estimate` run of the first scene's Kinect v2 recording:
+// the aarch64 binary's instructions under qemu-aarch64 (the plugin), the x86-64
+// binary's under callgrind, and whether the two wrote the same result.json.
+int qemu_parent(const Options& o) {
+  const LoadedWorkload w = load(o, o.scenes.front(), "kinect", o.frames.front());
+  const std::string arm_out = io::join_path(o.work_dir, "qemu-out-aarch64");
+  const std::string x86_out = io::join_path(o.work_dir, "qemu-out-x86-64");
+  const auto estimate_command = [&](const std::string& exe, const std::string& out) {
+    return std::vector<std::string>{exe, "estimate", w.dir, "--out", out, "--quiet", "--no-timing"};
+  };
+  const std::string label = w.spec.stem();
+  const QemuCount arm = count_under_qemu("qemu-aarch64", "/usr/aarch64-linux-gnu", ARTSEG_BENCH_QEMU_PLUGIN,
+                                         estimate_command(o.qemu_aarch64_artseg, arm_out),
+                                         io::join_path(o.work_dir, "qemu-aarch64.count"));
+  if (!arm.error.empty()) {
+    std::cerr << "artseg_bench: qemu-aarch64: " << arm.error << "\n";
+    return 1;
+  }
+  std::cout << "aarch64 (qemu-aarch64 + plugin), artseg estimate " << label << ": " << arm.instructions
+            << " instructions\n";
+  if (o.artseg_exe.empty()) return 0;
+  const CallgrindCount x86 = run_callgrind_whole(estimate_command(o.artseg_exe, x86_out),
+                                                 io::join_path(o.work_dir, "callgrind.cli.out"));
+  if (!x86.error.empty()) {
+    std::cerr << "artseg_bench: callgrind: " << x86.error << "\n";
+    return 1;
+  }
+  const double ratio = static_cast<double>(arm.instructions) / static_cast<double>(x86.instructions);
+  std::cout << "x86-64 (callgrind), artseg estimate " << label << ": " << x86.instructions
+            << " instructions; aarch64 / x86-64 = " << ratio << "\n";
+  const OutputComparison same = compare_outputs(arm_out, x86_out);
+  std::cout << "the two builds' outputs: result.json ";
+  if (same.result_same_shape) {
+    std::cout << "the same fields, numbers within " << std::scientific << std::setprecision(2)
+              << same.result_max_difference << std::defaultfloat;
+  } else {
+    std::cout << "with different fields";
+  }
+  std::cout << "; masks identical " << same.masks_identical << " of " << same.masks << "\n";
   return 0;
 }
 
@@ -170,6 +216,9 @@ int main(int argc, char** argv) {
   app.add_flag("--callgrind", o.callgrind,
                "instruction counts of the pushes and of one estimate under valgrind's callgrind");
   app.add_option("--callgrind-child", o.callgrind_child, "internal")->group("");
+  app.add_option("--qemu-aarch64", o.qemu_aarch64_artseg,
+                 "the aarch64 artseg binary (preset aarch64-cli): its instructions on the first scene's Kinect v2 "
+                 "recording under qemu-aarch64, against the x86-64 binary's (--artseg) under callgrind");
   CLI11_PARSE(app, argc, argv);
   if (o.smoke) {
     o.scenes.resize(1);
@@ -181,6 +230,7 @@ int main(int argc, char** argv) {
   try {
     if (!o.callgrind_child.empty()) return callgrind_child(o);
     if (o.callgrind) return callgrind_parent(o, argv[0]);
+    if (!o.qemu_aarch64_artseg.empty()) return qemu_parent(o);
     return run(o);
   } catch (const std::exception& e) {
     std::cerr << "artseg_bench: error: " << e.what() << "\n";
