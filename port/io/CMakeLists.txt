@@ -8,6 +8,7 @@ target_sources(artseg_port PRIVATE
   huffman_code_lengths.cpp
   huffman_decode_table.cpp
   inflate.cpp
+  literal_pairs.cpp
   lz77_matcher.cpp
   png_decode.cpp
   png_encode.cpp

@@ -7,6 +7,7 @@
 #include "io/byte_load.hpp"
 #include "io/codec_error.hpp"
 #include "io/huffman_decode_table.hpp"
+#include "io/literal_pairs.hpp"
 
 namespace artseg::io {
 namespace {
@@ -53,6 +54,7 @@ const SymbolEntries& symbol_entries() {
 struct FixedTables {
   HuffmanDecodeTable literal_length;
   HuffmanDecodeTable distance;
+  LiteralPairs pairs;
 };
 
 FixedTables make_fixed_tables() {
@@ -66,6 +68,7 @@ FixedTables make_fixed_tables() {
   lengths.fill(df::kFixedDistanceBits);
   build_huffman_decode_table(t.distance, lengths.data(), df::kDistanceSymbols, kDistancePrimaryBits,
                              symbol_entries().distance.data(), "fixed distance");
+  build_literal_pairs(t.literal_length, t.pairs);
   return t;
 }
 
@@ -88,10 +91,10 @@ class Inflater {
       if (type == df::kBlockStored) {
         stored_block();
       } else if (type == df::kBlockFixed) {
-        huffman_block(fixed_tables().literal_length, fixed_tables().distance);
+        huffman_block(fixed_tables().literal_length, fixed_tables().pairs, fixed_tables().distance);
       } else if (type == df::kBlockDynamic) {
         read_dynamic_tables();
-        huffman_block(*literal_length_, *distance_);
+        huffman_block(literal_length_storage_, literal_pairs_storage_, distance_storage_);
       } else {
         throw CodecError("invalid deflate block type 3");
       }
@@ -203,8 +206,7 @@ class Inflater {
                                symbol_entries().literal_length.data(), "literal/length");
     build_huffman_decode_table(distance_storage_, lengths.data() + literal_lengths, distances, kDistancePrimaryBits,
                                symbol_entries().distance.data(), "distance");
-    literal_length_ = &literal_length_storage_;
-    distance_ = &distance_storage_;
+    build_literal_pairs(literal_length_storage_, literal_pairs_storage_);
   }
 
   // Appends `length` bytes from `distance` back; returns the new end of the output.
@@ -237,8 +239,12 @@ class Inflater {
   // The hot loop works on local copies of the bit buffer and the pointers: a
   // store through the uint8_t output may alias any member, locals it cannot.
   // Depth images are nearly all literals (a 512x424 frame: ~400,000 literals,
-  // ~6,000 matches), so a refill serves up to three literals.
-  void huffman_block(const HuffmanDecodeTable& literal_length, const HuffmanDecodeTable& distance) {
+  // ~6,000 matches): a refill serves up to four literal pairs (literal_pairs.hpp)
+  // or, where the next codes are no pair, up to three single literals.
+  void huffman_block(const HuffmanDecodeTable& literal_length, const LiteralPairs& literal_pairs,
+                     const HuffmanDecodeTable& distance) {
+    const uint32_t* const pair_table = literal_pairs.entries.data();
+    const uint64_t pair_mask = (uint64_t{1} << LiteralPairs::kPairBits) - 1;
     const uint32_t* const lit_table = literal_length.primary.data();
     const uint32_t* const dist_table = distance.primary.data();
     const uint64_t lit_mask = (uint64_t{1} << literal_length.primary_bits) - 1;
@@ -270,10 +276,25 @@ class Inflater {
       count -= he::code_bits(e);
       return e;
     };
-    // The longest codes are 15 bits: after a refill to 56 bits, three codes fit.
+    // The longest codes are 15 bits: after a refill to 56 bits, three codes fit;
+    // a pair takes at most 11 bits, so four pairs fit.
     constexpr int kLiteralsPerRefill = 3;
+    constexpr int kPairsPerRefill = 4;
     for (;;) {
       refill_local();
+      uint32_t pair = pair_table[bits & pair_mask];
+      if (LiteralPairs::is_pair(pair) && out_end - out >= 2 * kPairsPerRefill) {
+        int pairs = 0;
+        do {
+          out[0] = static_cast<uint8_t>(LiteralPairs::first(pair));
+          out[1] = static_cast<uint8_t>(LiteralPairs::second(pair));
+          out += 2;
+          bits >>= LiteralPairs::total_bits(pair);
+          count -= LiteralPairs::total_bits(pair);
+          pair = pair_table[bits & pair_mask];
+        } while (++pairs < kPairsPerRefill && LiteralPairs::is_pair(pair));
+        continue;
+      }
       uint32_t e = next_literal_length();
       if (he::kind(e) == he::kLiteral) {
         if (out_end - out < kLiteralsPerRefill) {
@@ -329,8 +350,7 @@ class Inflater {
   HuffmanDecodeTable code_length_;
   HuffmanDecodeTable literal_length_storage_;
   HuffmanDecodeTable distance_storage_;
-  const HuffmanDecodeTable* literal_length_ = nullptr;
-  const HuffmanDecodeTable* distance_ = nullptr;
+  LiteralPairs literal_pairs_storage_;
 };
 
 }  // namespace

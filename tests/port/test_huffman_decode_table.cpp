@@ -4,7 +4,8 @@
 // for every 15-bit input, on random complete codes up to 15 bits long; and
 // inflate on a stream whose literals have such long codes and end at the very
 // end of the output (the three-literals-per-refill path's last bytes).
-// Also: no code, a lone short or long code, and the lengths the builder refuses.
+// Also: no code, a lone short or long code, and the lengths the builder refuses;
+// and the literal-pair table against two bit-by-bit decodes for every input.
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -15,6 +16,7 @@
 #include "io/huffman_code_lengths.hpp"
 #include "io/huffman_decode_table.hpp"
 #include "io/inflate.hpp"
+#include "io/literal_pairs.hpp"
 
 namespace artseg {
 namespace {
@@ -152,6 +154,65 @@ TEST_CASE("Huffman decode table: no code, one code (short or long), and the leng
     three[0] = three[1] = three[2] = 1;
     CHECK_THROWS_AS(build(three, 9), io::CodecError);
   }
+}
+
+// The pair entry of each 11-bit input against the canonical decoder: a pair
+// exactly when the input starts with two literal codes (symbols < 256) whose
+// lengths add up to at most 11 bits, which decode the same whatever bits follow.
+void check_pairs_against_canonical(const std::vector<uint8_t>& lengths, size_t& pairs_seen) {
+  std::vector<uint32_t> entries(lengths.size());
+  for (size_t s = 0; s < entries.size(); ++s) {
+    entries[s] = s < 256 ? he::make(he::kLiteral, static_cast<uint32_t>(s), 0)
+                         : he::make(he::kLength, static_cast<uint32_t>(s), 0);
+  }
+  io::HuffmanDecodeTable table;
+  io::build_huffman_decode_table(table, lengths.data(), static_cast<int>(lengths.size()), io::LiteralPairs::kPairBits,
+                                 entries.data(), "test");
+  io::LiteralPairs pairs;
+  io::build_literal_pairs(table, pairs);
+  const CanonicalCode canonical(lengths);
+  constexpr uint32_t kBits = io::LiteralPairs::kPairBits;
+  for (uint32_t bits = 0; bits < (1u << kBits); ++bits) {
+    const auto [first, first_len] = canonical.decode_bit_by_bit(bits);  // the 4 bits above are 0: only an 11-bit prefix counts
+    bool expect_pair = first >= 0 && first < 256 && first_len <= static_cast<int>(kBits);
+    int second = -1, second_len = 0;
+    if (expect_pair) {
+      const auto decoded = canonical.decode_bit_by_bit(bits >> first_len);
+      second = decoded.first;
+      second_len = decoded.second;
+      expect_pair = second >= 0 && second < 256 && first_len + second_len <= static_cast<int>(kBits);
+    }
+    const uint32_t e = pairs.entries[bits];
+    CAPTURE(bits, first, first_len, second, second_len);
+    REQUIRE(io::LiteralPairs::is_pair(e) == expect_pair);
+    if (!expect_pair) continue;
+    ++pairs_seen;
+    REQUIRE(static_cast<int>(io::LiteralPairs::first(e)) == first);
+    REQUIRE(static_cast<int>(io::LiteralPairs::second(e)) == second);
+    REQUIRE(static_cast<int>(io::LiteralPairs::total_bits(e)) == first_len + second_len);
+  }
+}
+
+TEST_CASE("literal pairs: every 11-bit input gives the two literals the bit-by-bit decoder reads") {
+  std::mt19937_64 rng(1225);
+  size_t pairs_seen = 0;
+  for (int trial = 0; trial < 16; ++trial) {
+    const double ratio = 0.55 + 0.03 * trial;
+    const std::vector<uint32_t> freq = skewed_frequencies(rng, 288, ratio);
+    std::vector<uint8_t> lengths(288);
+    io::huffman_code_lengths(freq.data(), 288, kMaxBits, lengths.data());
+    CAPTURE(trial);
+    check_pairs_against_canonical(lengths, pairs_seen);
+  }
+  // Deflate's fixed code (literals of 8 and 9 bits: no two fit 11 bits).
+  std::vector<uint8_t> fixed(288);
+  for (size_t s = 0; s < fixed.size(); ++s) {
+    fixed[s] = static_cast<uint8_t>(io::deflate_format::fixed_literal_length_bits(static_cast<int>(s)));
+  }
+  size_t fixed_pairs = 0;
+  check_pairs_against_canonical(fixed, fixed_pairs);
+  CHECK(fixed_pairs == 0);
+  CHECK(pairs_seen > 1000);  // the skewed codes' short literals pair up
 }
 
 TEST_CASE("inflate: literals with 12-15 bit codes, to the last byte of the output") {
