@@ -71,34 +71,67 @@ void or_into(uint8_t* dst, const uint8_t* src, size_t n) {
   for (; i < n; ++i) dst[i] = static_cast<uint8_t>(dst[i] | src[i]);
 }
 
-// The OR form: the mask as 0/1 rows (in out), each row ORed with its shifted
-// copies (into temp), then each output row the OR of the rows around it.
+// A window OR by doubling: pass(shift) ORs into each element the one `shift`
+// after it (those that exist), in place and in increasing order (so it reads
+// elements not yet rewritten); after passes of 1, 2, 4, ... and one at the
+// remaining offset, element y is the OR of elements y .. y + length - 1. The
+// same set 2r+1 shifted copies would OR, in log2(length) + 1 passes instead of
+// length - 1 (the last two windows overlap or touch).
+template <typename Pass>
+void window_or(size_t length, const Pass& pass) {
+  size_t covered = 1;
+  while (2 * covered <= length) {
+    pass(covered);
+    covered *= 2;
+  }
+  if (covered < length) pass(length - covered);
+}
+
+// The OR form: the mask as 0/1 rows (in out); each row's window OR across
+// columns (into temp), then across rows (into out). For a window of 2r + 1 the
+// forward window at x - r is the centred one; the first r columns (rows) are
+// ORs of a prefix, made first from the rows as they were.
 void dilate_by_or(const MaskView& mask, int radius_px, Span<uint8_t> temp, Span<uint8_t> out) {
   const int w = mask.width;
   const int h = mask.height;
   const auto width = static_cast<size_t>(w);
-  for (int v = 0; v < h; ++v) {
-    const uint8_t* in_row = mask.values + static_cast<size_t>(v) * mask.stride;
-    uint8_t* row = out.data() + static_cast<size_t>(v) * width;
+  const auto height = static_cast<size_t>(h);
+  const auto r = static_cast<size_t>(radius_px);
+  const size_t window = 2 * r + 1;
+  for (size_t v = 0; v < height; ++v) {
+    const uint8_t* in_row = mask.values + v * mask.stride;
+    uint8_t* row = out.data() + v * width;
     set_nonzero_to(in_row, row, width, 1);
-  }
-  const auto reach = static_cast<size_t>(std::min(radius_px, w - 1));
-  for (int v = 0; v < h; ++v) {
-    const uint8_t* src = out.data() + static_cast<size_t>(v) * width;
-    uint8_t* row = temp.data() + static_cast<size_t>(v) * width;
-    std::memcpy(row, src, width);
-    for (size_t d = 1; d <= reach; ++d) {
-      or_into(row, src + d, width - d);  // the pixel d to the right
-      or_into(row + d, src, width - d);  // ... and to the left
+    uint8_t* grown = temp.data() + v * width;
+    // Columns x < r: the OR of columns 0 .. x + r.
+    uint8_t prefix = 0;
+    for (size_t x = 0; x < std::min(r, width); ++x) prefix = static_cast<uint8_t>(prefix | row[x]);
+    for (size_t x = 0; x < std::min(r, width); ++x) {
+      if (x + r < width) prefix = static_cast<uint8_t>(prefix | row[x + r]);
+      grown[x] = prefix;
     }
+    // Columns x >= r: the forward window at x - r.
+    window_or(window, [&](size_t shift) {
+      if (shift < width) or_into(row, row + shift, width - shift);
+    });
+    if (r < width) std::memcpy(grown + r, row, width - r);
   }
-  for (int v = 0; v < h; ++v) {
-    uint8_t* row = out.data() + static_cast<size_t>(v) * width;
-    const int y_low = std::max(0, v - radius_px);
-    const int y_high = std::min(h - 1, v + radius_px);
-    std::memcpy(row, temp.data() + static_cast<size_t>(y_low) * width, width);
-    for (int y = y_low + 1; y <= y_high; ++y) or_into(row, temp.data() + static_cast<size_t>(y) * width, width);
+  // Rows v < r: the OR of rows 0 .. v + r, each from the one before.
+  for (size_t v = 0; v < std::min(r, height); ++v) {
+    uint8_t* row = out.data() + v * width;
+    if (v == 0) {
+      std::memcpy(row, temp.data(), width);
+      for (size_t y = 1; y < std::min(r, height); ++y) or_into(row, temp.data() + y * width, width);
+    } else {
+      std::memcpy(row, row - width, width);
+    }
+    if (v + r < height) or_into(row, temp.data() + (v + r) * width, width);
   }
+  // Rows v >= r: the forward window at v - r.
+  window_or(window, [&](size_t shift) {
+    for (size_t y = 0; y + shift < height; ++y) or_into(temp.data() + y * width, temp.data() + (y + shift) * width, width);
+  });
+  if (r < height) std::memcpy(out.data() + r * width, temp.data(), (height - r) * width);
 }
 
 }  // namespace

@@ -47,9 +47,9 @@ TEST_CASE("dilate_mask equals the brute-force box dilation") {
   for (size_t v = 0; v < kH; ++v)
     for (size_t u = kW; u < kStride; ++u) mask[v * kStride + u] = 1;
   for (int k = 0; k < 25; ++k) mask[static_cast<size_t>(rng() % kH) * kStride + static_cast<size_t>(rng() % kW)] = 255;
-  // Both forms (OR of shifted rows up to 16 px, running counts above) and a
-  // radius beyond the image.
-  for (int radius : {0, 1, 4, 7, 16, 17, 40, 500}) {
+  // Both forms (window ORs up to 16 px, their doubling ending on a power of two
+  // or not; running counts above) and a radius beyond the image.
+  for (int radius : {0, 1, 2, 3, 4, 5, 7, 8, 15, 16, 17, 40, 500}) {
     std::vector<uint8_t> temp(kW * kH), out(kW * kH);
     dilate_mask(MaskView{mask.data(), kW, kH, kStride}, radius, Span<uint8_t>(temp.data(), temp.size()),
                 Span<uint8_t>(out.data(), out.size()));
