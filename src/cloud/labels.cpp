@@ -18,8 +18,9 @@ namespace artseg::cloud {
 
 namespace {
 
-// Above this radius the running count (O(1) a pixel) beats ORing the window's
-// 2r + 1 shifted rows (O(r) a pixel, but branch-free and vectorised).
+// Up to this radius the window ORs (log2(2r + 1) + 1 vectorised passes a
+// pixel, window_or) serve; above it the running count (O(1) a pixel, scalar).
+// Both give the same mask (tests/cloud/test_labels_normals.cpp).
 constexpr int kMaxOrRadiusPx = 16;
 
 // The running-count form: rows, then columns of the row result.
