@@ -7,7 +7,8 @@
 # GDAL, Poppler, HDF5..., ~50 MB resident). OpenCV is still found here for the
 # benchmark (bench/, which links imgcodecs and imgproc itself) and the tests' oracles.
 # A cross build of the port layer (preset aarch64-cli: the `artseg` binary for the
-# benchmark's instruction count under qemu) needs neither, nor OpenCV.
+# benchmark's instruction count under qemu) builds neither the benchmark nor the
+# tests, so it needs no OpenCV.
 if(NOT CMAKE_CROSSCOMPILING)
   find_package(ArtsegOpenCV REQUIRED)
 endif()
@@ -32,7 +33,8 @@ add_subdirectory(io)
 add_subdirectory(cli)
 add_subdirectory(eval)
 add_subdirectory(app)
-# The benchmark interposes malloc (its counting allocator): not with the sanitizers.
-if(NOT ARTSEG_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
+# The benchmark interposes malloc (its counting allocator): not with the sanitizers
+# (nor the fuzz build's; its qemu plugin must be a plain shared library).
+if(NOT ARTSEG_SANITIZE AND NOT ARTSEG_FUZZ AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(bench)
 endif()

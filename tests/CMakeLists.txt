@@ -53,11 +53,11 @@ if(ARTSEG_BUILD_PORT AND NOT CMAKE_CROSSCOMPILING)
   # The instruction-counting qemu plugin of `artseg_bench --qemu-aarch64`
   # against callgrind, both counting one x86-64 program.
   if(TARGET artseg_qemu_insn)
-    add_executable(count_target bench/count_target.c)
-    artseg_set_c_warnings(count_target)
+    add_executable(artseg_qemu_count_target bench/count_target.c)
+    artseg_set_c_warnings(artseg_qemu_count_target)
     add_test(NAME qemu_insn_count
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/qemu_insn_count.sh $<TARGET_FILE:artseg_qemu_insn>
-                     $<TARGET_FILE:count_target> ${CMAKE_CURRENT_BINARY_DIR}/qemu-insn-count)
+                     $<TARGET_FILE:artseg_qemu_count_target> ${CMAKE_CURRENT_BINARY_DIR}/qemu-insn-count)
     set_tests_properties(qemu_insn_count PROPERTIES LABELS "bench;fast" SKIP_RETURN_CODE 77 TIMEOUT 120)
   endif()
 endif()

@@ -1,5 +1,6 @@
 #include "app/estimator_memory.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 
 #if defined(__linux__)
@@ -21,5 +22,16 @@ EstimatorMemory::EstimatorMemory(size_t bytes) {
 }
 
 EstimatorMemory::~EstimatorMemory() { std::free(data_); }
+
+void EstimatorMemory::discard(size_t offset, size_t length) {
+  if (data_ == nullptr || offset >= size_) return;
+  const size_t end = std::min(size_, offset + std::min(length, size_ - offset));
+  const size_t first = (offset + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+  const size_t last = end / kHugePageBytes * kHugePageBytes;
+  if (first >= last) return;
+#if defined(__linux__) && defined(MADV_DONTNEED)
+  (void)madvise(static_cast<char*>(data_) + first, last - first, MADV_DONTNEED);
+#endif
+}
 
 }  // namespace artseg::app

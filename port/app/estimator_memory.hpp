@@ -5,7 +5,8 @@
 // pushing frames; in 4 KiB pages that is ~6,000 page faults, each of which
 // costs microseconds on a virtual machine. Without the madvise (another
 // kernel, or THP off) it is plain memory: the estimator's output does not
-// depend on it.
+// depend on it. The CLI's held frames use the same kind of block for their
+// slots (held_frames.hpp).
 #pragma once
 
 #include <cstddef>
@@ -16,7 +17,7 @@ inline constexpr size_t kHugePageBytes = size_t{2} << 20;
 
 class EstimatorMemory {
  public:
-  // bytes: artseg_memory_required(); data() is null when the allocation failed.
+  // bytes: artseg_memory_required() (or the held frames' slots); data() is null when the allocation failed.
   explicit EstimatorMemory(size_t bytes);
   ~EstimatorMemory();
   EstimatorMemory(const EstimatorMemory&) = delete;
@@ -24,6 +25,10 @@ class EstimatorMemory {
 
   void* data() const { return data_; }
   size_t size() const { return size_; }
+  // Gives the whole huge pages of [offset, offset + length) back to the kernel
+  // (Linux madvise(MADV_DONTNEED)): they read as zeros when touched again, and
+  // stop counting in the resident set until then. Elsewhere a no-op.
+  void discard(size_t offset, size_t length);
 
  private:
   void* data_ = nullptr;

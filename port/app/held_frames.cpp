@@ -72,6 +72,18 @@ void HeldFrames::release(size_t position) {
   if (!h.held) return;
   bytes_held_ -= h.pixels * sizeof(uint16_t) + h.bit_bytes;
   h = Held{};
+  if (uses_slots()) discard_free_slots();
+}
+
+// A slot below free_below_ held again later (hold after release) lies in
+// memory given back already, which it touches anew; it is not given back
+// twice, so discarding never reaches a held slot.
+void HeldFrames::discard_free_slots() {
+  while (free_below_ < frames_.size() && !frames_[free_below_].held) ++free_below_;
+  const size_t free_bytes = free_below_ * slot_bytes_;
+  if (free_bytes <= discarded_bytes_) return;
+  slots_->discard(discarded_bytes_, free_bytes - discarded_bytes_);
+  discarded_bytes_ = free_bytes / kHugePageBytes * kHugePageBytes;
 }
 
 }  // namespace artseg::app

@@ -12,6 +12,10 @@
 // in 4 KiB pages were ~3,000 first-touch page faults of the CLI's run. A
 // recording that does not fit keeps each held frame in its own heap memory,
 // which the frames read again later reuse once the held ones are released.
+// The mask stage releases frames in order while its output masks pile up: the
+// whole huge pages below the lowest slot still held go back to the kernel as
+// they free up, so the slots hold no more memory at the peak than per-frame
+// copies freed one by one.
 #pragma once
 
 #include <cstddef>
@@ -68,6 +72,11 @@ class HeldFrames {
   int slot_width_ = 0, slot_height_ = 0;
   size_t slot_bytes_ = 0;
   std::unique_ptr<EstimatorMemory> slots_;
+  // Slots below this one are not held (as of the last release), and the
+  // block's bytes below discarded_bytes_ were given back (EstimatorMemory::discard).
+  size_t free_below_ = 0;
+  size_t discarded_bytes_ = 0;
+  void discard_free_slots();
 };
 
 }  // namespace artseg::app

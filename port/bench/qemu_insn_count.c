@@ -9,8 +9,10 @@
  *
  * Debian 12 ships qemu-user 7.2 with plugin support but not the plugin header
  * (qemu-plugin.h), so the few declarations used are written out below from
- * QEMU's documented plugin API, version 1 (QEMU 4.2 to 7.2; QEMU 8 raised it to
- * 2 and still loads version 1 plugins). Guest threads share the counter:
+ * QEMU's documented plugin API, version 1: QEMU 6.0 to 8.2 load this plugin
+ * (Debian 12's 7.2 among them); QEMU 9.0 requires version 2 and 9.1 removed the
+ * inline call used here (its replacement is per-vCPU), so a newer qemu refuses
+ * it with a message on its standard error (quoted by the benchmark). Guest threads share the counter:
  * artseg's CLI runs one thread (the estimator's search parallel-for is 1 by
  * default), so the count is exact. */
 #include <stddef.h>

@@ -16,6 +16,8 @@ namespace df = deflate_format;
 namespace he = huffman_entry;
 
 constexpr int kLiteralLengthPrimaryBits = 11;
+static_assert(kLiteralLengthPrimaryBits == LiteralPairs::kPairBits,
+              "build_literal_pairs reads the literal/length table's primary entries as 11-bit windows");
 constexpr int kDistancePrimaryBits = 9;
 constexpr int kCodeLengthPrimaryBits = df::kMaxCodeLengthCodeBits;
 // A virtual zero byte beyond the end of the input may sit in the bit buffer
@@ -356,7 +358,7 @@ class Inflater {
 }  // namespace
 
 InflateResult inflate(const uint8_t* in, size_t in_size, uint8_t* out, size_t out_capacity) {
-  // On the heap: its three tables are ~80 KB, too much for the stack of a
+  // On the heap: its tables are ~86 KB, too much for the stack of a
   // robot's worker thread (one allocation per stream).
   const auto inflater = std::make_unique<Inflater>(in, in_size, out, out_capacity);
   return inflater->run();

@@ -51,7 +51,9 @@ void dilate_by_counting(const MaskView& mask, int radius_px, Span<uint8_t> temp,
 }
 
 // dst[i] |= src[i] for i < n: sixteen bytes at a time (SSE2), then eight, then
-// one (an OR of bytes: every path gives the same bytes).
+// one (an OR of bytes: every path gives the same bytes). src may overlap dst
+// at src > dst (window_or's in-place passes): chunks go in increasing order,
+// each loaded before it is stored, so every src byte read is not yet rewritten.
 void or_into(uint8_t* dst, const uint8_t* src, size_t n) {
   size_t i = 0;
 #if defined(__SSE2__)
@@ -74,10 +76,10 @@ void or_into(uint8_t* dst, const uint8_t* src, size_t n) {
 
 // A window OR by doubling: pass(shift) ORs into each element the one `shift`
 // after it (those that exist), in place and in increasing order (so it reads
-// elements not yet rewritten); after passes of 1, 2, 4, ... and one at the
-// remaining offset, element y is the OR of elements y .. y + length - 1. The
-// same set 2r+1 shifted copies would OR, in log2(length) + 1 passes instead of
-// length - 1 (the last two windows overlap or touch).
+// elements not yet rewritten); after passes of 1, 2, 4, ... up to the largest
+// power of two P <= length and one at the remaining offset length - P < P (the
+// two windows of P overlap), element y is the OR of elements y .. y + length - 1:
+// the set length - 1 shifted copies would OR, in about log2(length) passes.
 template <typename Pass>
 void window_or(size_t length, const Pass& pass) {
   size_t covered = 1;

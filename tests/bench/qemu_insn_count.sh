@@ -3,11 +3,13 @@
 # the same x86-64 program counted by qemu-x86_64 with the plugin and by
 # valgrind's callgrind. Both count the program's guest instructions; they
 # differ only in the dynamic loader's start-up, well under 1 % of this
-# program's ~60 M. Exit 77 (skipped) when qemu-x86_64 or valgrind is missing.
+# program's ~60 M. Exit 77 (skipped) on a machine that is not x86-64, or when
+# qemu-x86_64 or valgrind is missing.
 #
 #   qemu_insn_count.sh PLUGIN TARGET WORK_DIR
 set -euo pipefail
 plugin=$1 target=$2 work=$3
+[[ $(uname -m) == x86_64 ]] || { echo "skipped: the target program is built for this machine, not x86-64"; exit 77; }
 for tool in qemu-x86_64 valgrind; do
   command -v "$tool" >/dev/null 2>&1 || { echo "skipped: $tool not found"; exit 77; }
 done

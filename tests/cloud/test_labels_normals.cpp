@@ -67,6 +67,36 @@ TEST_CASE("dilate_mask equals the brute-force box dilation") {
   }
 }
 
+// Images no wider or taller than the radius: the window ORs' prefix columns
+// and rows cover the whole image, and their doubling passes find no row or
+// column far enough to OR.
+TEST_CASE("dilate_mask on images smaller than its window") {
+  std::mt19937_64 rng(5);
+  for (int w = 1; w <= 6; ++w) {
+    for (int h = 1; h <= 5; ++h) {
+      std::vector<uint8_t> mask(static_cast<size_t>(w * h), 0);
+      for (uint8_t& m : mask) m = static_cast<uint8_t>(rng() % 4 == 0 ? 255 : 0);
+      for (int radius = 0; radius <= 8; ++radius) {
+        std::vector<uint8_t> temp(mask.size()), out(mask.size());
+        dilate_mask(MaskView{mask.data(), w, h, static_cast<size_t>(w)}, radius,
+                    Span<uint8_t>(temp.data(), temp.size()), Span<uint8_t>(out.data(), out.size()));
+        for (int v = 0; v < h; ++v) {
+          for (int u = 0; u < w; ++u) {
+            bool expected = false;
+            for (int y = std::max(0, v - radius); y <= std::min(h - 1, v + radius); ++y) {
+              for (int x = std::max(0, u - radius); x <= std::min(w - 1, u + radius); ++x) {
+                if (mask[static_cast<size_t>(y * w + x)] != 0) expected = true;
+              }
+            }
+            CAPTURE(w, h, radius, u, v);
+            REQUIRE(out[static_cast<size_t>(v * w + u)] == (expected ? 1 : 0));
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("pixel labels: invalid, person (grown), static, dynamic") {
   std::vector<uint16_t> bg(kW * kH, 2000), frame(kW * kH, 2010);  // 1 cm: static
   frame[at(10, 10)] = 0;        // no measurement

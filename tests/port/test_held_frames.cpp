@@ -73,12 +73,6 @@ TEST_CASE("HeldFrames: a person mask of another size than the depth is not held"
   CHECK(values.empty());
 }
 
-}  // namespace
-}  // namespace artseg
-
-namespace artseg {
-namespace {
-
 // Every frame of the recording's size fits the budget: the frames go into the
 // huge-page slots and come back as pushed, the same as from the heap; a frame
 // of another size is held from the heap.
@@ -119,6 +113,38 @@ TEST_CASE("HeldFrames: the slots hold what the heap would") {
   slots.hold(0, other, nullptr);
   CHECK(slots.held(0));
   CHECK(same_counts(slots, 0, other));
+}
+
+// Frames of about 2 MiB, released in order as the mask stage does: the huge
+// pages below the lowest slot still held are given back, and the frames still
+// held, and a frame held again in given-back memory, read as pushed.
+TEST_CASE("HeldFrames: slots given back as frames are released keep the held ones") {
+  std::mt19937_64 rng(1229);
+  const int w = 1024, h = 1100;
+  const size_t frame_bytes = size_t{2} * w * h + (static_cast<size_t>(w * h) + 7) / 8;
+  app::HeldFrames held(4, 4 * frame_bytes, w, h, true);
+  REQUIRE(held.uses_slots());
+  std::vector<io::DepthImage> depths;
+  io::MaskImage m{w, h, std::vector<uint8_t>(static_cast<size_t>(w * h))};
+  for (uint8_t& v : m.values) v = static_cast<uint8_t>(rng() % 5 == 0 ? 255 : 0);
+  for (size_t k = 0; k < 4; ++k) {
+    depths.push_back(random_depth(rng, w, h));
+    held.hold(k, depths[k], &m);
+  }
+  std::vector<uint8_t> values;
+  for (size_t k = 0; k < 3; ++k) {
+    held.release(k);
+    for (size_t j = k + 1; j < 4; ++j) {
+      CHECK(same_counts(held, j, depths[j]));
+      held.person_mask(j, values);
+      REQUIRE(values.size() == m.values.size());
+      CHECK(std::equal(values.begin(), values.end(), m.values.begin(),
+                       [](uint8_t bit, uint8_t value) { return (bit != 0) == (value != 0); }));
+    }
+  }
+  held.hold(0, depths[0], nullptr);  // into memory given back
+  CHECK(same_counts(held, 0, depths[0]));
+  CHECK(same_counts(held, 3, depths[3]));
 }
 
 }  // namespace
