@@ -87,7 +87,7 @@ int callgrind_parent(const Options& o, const std::string& self) {
 
 // The whole `artseg estimate` run of the first scene's Kinect v2 recording:
 // the aarch64 binary's instructions under qemu-aarch64 (the plugin), the x86-64
-// binary's under callgrind, and whether the two wrote the same result.json.
+// binary's under callgrind, and how far apart the two builds' outputs are.
 int qemu_parent(const Options& o) {
   const LoadedWorkload w = load(o, o.scenes.front(), "kinect", o.frames.front());
   const std::string arm_out = io::join_path(o.work_dir, "qemu-out-aarch64");
