@@ -25,7 +25,7 @@ EstimatorMemory::~EstimatorMemory() { std::free(data_); }
 
 void EstimatorMemory::discard(size_t offset, size_t length) {
   if (data_ == nullptr || offset >= size_) return;
-  const size_t end = std::min(size_, offset + std::min(length, size_ - offset));
+  const size_t end = offset + std::min(length, size_ - offset);  // at most size_
   const size_t first = (offset + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
   const size_t last = end / kHugePageBytes * kHugePageBytes;
   if (first >= last) return;
